@@ -1,0 +1,74 @@
+#include <filesystem>
+#include <ostream>
+
+#include "commands.h"
+#include "detector/atomic_file.h"
+#include "detector/detector.h"
+#include "detector/errors.h"
+#include "detector/image_io.h"
+#include "detector/overlay.h"
+#include "io/result_json.h"
+
+namespace fj::cli {
+
+namespace fs = std::filesystem;
+using fj::core::Error;
+
+int runDetect(const DetectArgs& args, std::ostream& err) {
+  core::DetectorOptions options;
+  core::Detector detector;
+  try {
+    if (args.options_file) options = core::DetectorOptions::load(*args.options_file);
+    if (args.no_verify) options.verification.enabled = false;
+    if (args.palm_up) options.hand_frame.palm_faces_camera = true;
+    detector.setOptions(options);
+    if (args.background) detector.setBackground(core::loadImage(*args.background));
+    if (args.overlay_dir) {
+      std::error_code ec;
+      fs::create_directories(*args.overlay_dir, ec);
+      if (ec) throw Error(core::ErrorCode::WriteFailed, args.overlay_dir->string(), "cannot create folder: " + ec.message());
+    }
+  } catch (const Error& e) {
+    err << "fingerjoint-cli detect: " << e.what() << "\n";
+    return 2;
+  }
+
+  nlohmann::ordered_json images = nlohmann::ordered_json::array();
+  int failed = 0;
+  for (const std::string& file : args.images) {
+    cv::Mat image;
+    try {
+      image = core::loadImage(file);
+    } catch (const Error& e) {
+      const bool unsupported = e.code() == core::ErrorCode::ImageUnsupported;
+      images.push_back(core::errorEntry(file, unsupported ? "image_unsupported" : "image_unreadable", e.what()));
+      err << "fingerjoint-cli detect: " << e.what() << "\n";
+      ++failed;
+      continue;
+    }
+    const core::DetectionResult result = detector.detect(image);
+    if (result.status == core::Status::Error) {
+      err << "fingerjoint-cli detect: " << file << ": " << result.error_message << "\n";
+      ++failed;
+    }
+    images.push_back(core::resultToJson(result, file));
+    if (args.overlay_dir) {
+      const fs::path out = *args.overlay_dir / (fs::path(file).stem().string() + "_overlay.png");
+      try {
+        core::saveImage(out, core::drawOverlay(image, result));
+      } catch (const Error& e) {
+        err << "fingerjoint-cli detect: " << e.what() << "\n";
+        ++failed;
+      }
+    }
+  }
+  try {
+    core::writeFileAtomically(args.json_out, core::resultsDocument(images).dump(2) + "\n");
+  } catch (const Error& e) {
+    err << "fingerjoint-cli detect: " << e.what() << "\n";
+    return 2;
+  }
+  return failed > 0 ? 1 : 0;
+}
+
+}  // namespace fj::cli

@@ -1,0 +1,221 @@
+#include "detector/joints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "detector/geometry_util.h"
+
+namespace fj::core {
+namespace {
+
+// The edge of one side of a finger: contour points from the tip towards `stop` (exclusive of the
+// forearm and the image edge), then the traced split line when the neighbour touches.
+std::vector<cv::Point2f> sidePolyline(const TipsGaps& tg, int from, int step, int stop,
+                                      const std::vector<cv::Point2f>* split, double max_len) {
+  std::vector<cv::Point2f> out;
+  const int n = static_cast<int>(tg.contour.size());
+  double len = 0.0;
+  for (int k = from; k >= 0 && k < n; k += step) {
+    if (tg.excluded[k]) break;
+    if (!out.empty()) len += cv::norm(tg.contour[k] - out.back());
+    out.push_back(tg.contour[k]);
+    if (k == stop || len > max_len) break;
+  }
+  if (split && split->size() > 1) out.insert(out.end(), split->begin() + 1, split->end());
+  return out;
+}
+
+// First point of `line` whose projection on `dir` from `origin` reaches `level`, interpolated.
+bool pointAtLevel(const std::vector<cv::Point2f>& line, cv::Point2f origin, cv::Point2f dir,
+                  float level, cv::Point2f& out) {
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const float a = dot(line[i - 1] - origin, dir), b = dot(line[i] - origin, dir);
+    if ((a - level) * (b - level) <= 0.f && a != b) {
+      const float t = (level - a) / (b - a);
+      out = line[i - 1] + t * (line[i] - line[i - 1]);
+      return true;
+    }
+  }
+  return false;
+}
+
+struct Axis {
+  cv::Point2f point;  // a point on the centre line
+  cv::Point2f dir;    // unit, from the tip towards the base
+  int sections = 0;   // matched cross-sections used
+};
+
+// Centre line from the midpoints of cross-sections matched at the same level on both edges.
+Axis centreLine(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, cv::Point2f tip,
+                cv::Point2f dir0, float from, float to, float step) {
+  std::vector<cv::Point2f> mids;
+  for (float h = from; h <= to; h += step) {
+    cv::Point2f pa, pb;
+    if (pointAtLevel(a, tip, dir0, h, pa) && pointAtLevel(b, tip, dir0, h, pb)) mids.push_back(0.5f * (pa + pb));
+  }
+  Axis ax{tip, dir0, static_cast<int>(mids.size())};
+  if (mids.size() < 2) return ax;
+  cv::Point2f m(0.f, 0.f);
+  for (const auto& p : mids) m += p;
+  m *= 1.f / static_cast<float>(mids.size());
+  double sxx = 0, sxy = 0, syy = 0;
+  for (const auto& p : mids) {
+    const cv::Point2f q = p - m;
+    sxx += q.x * q.x, sxy += q.x * q.y, syy += q.y * q.y;
+  }
+  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  cv::Point2f d(static_cast<float>(std::cos(theta)), static_cast<float>(std::sin(theta)));
+  if (dot(d, dir0) < 0) d = -d;
+  // With only a short stretch of edge the fit is noisy: do not let it turn far from the prior.
+  if (dot(d, dir0) < std::cos(25.0 * CV_PI / 180.0)) d = dir0;
+  ax.point = m;
+  ax.dir = d;
+  return ax;
+}
+
+// The finger's distal end on its centre line: the contour point near the tip candidate closest to
+// the line, preferring the most distal.
+cv::Point2f tipOnAxis(const TipsGaps& tg, int tip_at, const Axis& ax, int window) {
+  const int n = static_cast<int>(tg.contour.size());
+  cv::Point2f best = tg.contour[tip_at];
+  float best_score = 1e9f;
+  for (int k = std::max(0, tip_at - window); k <= std::min(n - 1, tip_at + window); ++k) {
+    const cv::Point2f q = tg.contour[k] - ax.point;
+    const float off = std::abs(cross(q, ax.dir));
+    const float score = off + 0.05f * dot(q, ax.dir);
+    if (score < best_score) best_score = score, best = tg.contour[k];
+  }
+  return best;
+}
+
+float widthAt(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, cv::Point2f tip,
+              cv::Point2f dir, float level) {
+  cv::Point2f pa, pb;
+  if (!pointAtLevel(a, tip, dir, level, pa) || !pointAtLevel(b, tip, dir, level, pb)) return 0.f;
+  return std::abs(dot(pb - pa, perp(dir)));
+}
+
+Keypoint kp(cv::Point2f p, float c) { return {p, std::clamp(c, 0.f, 1.f), true}; }
+
+}  // namespace
+
+JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const JointOptions& options) {
+  JointsResult out;
+  const int s = tg.contour_reversed ? -1 : +1;  // contour step from a finger towards the little finger
+  const float fw0 = static_cast<float>(tg.finger_width);
+  std::array<std::vector<cv::Point2f>, kFingerCount> thumb_side, little_side;
+  std::array<float, kFingerCount> widths{};
+
+  for (int f = 1; f < kFingerCount; ++f) {
+    const int li = f - 1;  // index into the per-long-finger option arrays
+    const cv::Point2f tip0 = tg.tips[f];
+    // Level of the finger's base: its gaps to the neighbouring long fingers.
+    cv::Point2f base;
+    if (f == 1) base = tg.gaps[1];
+    else if (f == 4) base = tg.gaps[3];
+    else base = 0.5f * (tg.gaps[f - 1] + tg.gaps[f]);
+    const cv::Point2f dir0 = normalized(base - tip0);
+    const float len0 = dot(base - tip0, dir0);
+
+    const auto* split_thumb = tg.gap_extended[f - 1] ? &tg.split[f - 1] : nullptr;
+    const auto* split_little = (f < 4 && tg.gap_extended[f]) ? &tg.split[f] : nullptr;
+    thumb_side[f] = sidePolyline(tg, tg.tip_at[f], -s, tg.gap_at[f - 1], split_thumb, 2.0 * len0);
+    little_side[f] = sidePolyline(tg, tg.tip_at[f], s, f < 4 ? tg.gap_at[f] : -1, split_little, 1.5 * len0);
+
+    const Axis ax = centreLine(thumb_side[f], little_side[f], tip0, dir0, std::max(0.6f * fw0, 0.15f * len0),
+                               0.85f * len0, std::max(1.f, 0.05f * len0));
+    const int window = std::max(2, static_cast<int>(0.5f * fw0));
+    const cv::Point2f tip = ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[f], ax, window) : tip0;
+    const float L = std::max(1.f, dot(base - tip, ax.dir));
+
+    FingerResult& fr = out.fingers[f];
+    const float conf = std::min(tg.tip_confidence[f], 0.5f * (tg.gap_confidence[std::max(0, f - 1)] +
+                                                              tg.gap_confidence[std::min(3, f)]));
+    const float shape = ax.sections >= 3 ? 1.f : 0.7f;
+    fr.tip = kp(tip, tg.tip_confidence[f]);
+    fr.dip = kp(tip + static_cast<float>(options.dip_ratio[li]) * L * ax.dir, conf * shape);
+    fr.pip = kp(tip + static_cast<float>(options.pip_ratio[li]) * L * ax.dir, conf * shape);
+    fr.mcp = kp(tip + static_cast<float>(options.mcp_ratio[li]) * L * ax.dir, 0.8f * conf * shape);
+    fr.base = tip + L * ax.dir;
+    fr.direction = -ax.dir;
+    fr.length_px = L;
+    widths[f] = widthAt(thumb_side[f], little_side[f], tip, ax.dir, static_cast<float>(options.pip_ratio[li]) * L);
+    fr.width_px = widths[f];
+  }
+
+  // Finger width: the middle finger across its PIP (the annotators' unit), else the median.
+  float fw = widths[2];
+  if (!(fw > 0.4f * fw0 && fw < 1.8f * fw0)) {
+    std::vector<float> ok;
+    for (int f = 1; f < kFingerCount; ++f)
+      if (widths[f] > 0.4f * fw0 && widths[f] < 1.8f * fw0) ok.push_back(widths[f]);
+    if (ok.empty()) {
+      fw = fw0;
+    } else {
+      std::sort(ok.begin(), ok.end());
+      fw = ok[ok.size() / 2];
+    }
+  }
+  out.finger_width = fw;
+
+  // Thumb: follow its centre line from the tip by maximising the distance to the hand edge across
+  // the line, starting along the midline of its two edges.
+  {
+    FingerResult& fr = out.fingers[0];
+    const cv::Point2f tip0 = tg.tips[0];
+    const auto index_side = sidePolyline(tg, tg.tip_at[0], s, tg.gap_at[0], nullptr, 4.0 * fw);
+    const auto outer_side = sidePolyline(tg, tg.tip_at[0], -s, -1, nullptr, 4.0 * fw);
+    const cv::Point2f dir0 = normalized(frame.palm_centre - tip0);
+    const Axis ax = centreLine(index_side, outer_side, tip0, dir0, 0.5f * fw, 1.6f * fw, 1.f);
+    const cv::Point2f tip = ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[0], ax, std::max(2, static_cast<int>(0.5f * fw))) : tip0;
+    std::vector<cv::Point2f> line{tip};
+    cv::Point2f p = tip, d = ax.dir;
+    const float total = static_cast<float>(options.thumb_mcp_fw) * fw * 1.05f;
+    const int search = std::max(1, static_cast<int>(std::lround(0.3f * fw)));
+    float len = 0.f;
+    // Beyond the thumb-index web the ridge runs into the palm: from there keep the direction.
+    const float web_level = dot(tg.gaps[0] - tip, ax.dir);
+    while (len < total) {
+      const cv::Point2f q = perp(d);
+      cv::Point2f next = p + d;
+      if (dot(next - tip, ax.dir) < web_level) {
+        float best = -1.f;
+        cv::Point2f best_p = next;
+        for (int j = -search; j <= search; ++j) {
+          const cv::Point2f c = p + d + static_cast<float>(j) * 0.5f * q;
+          const float v = sampleBilinear(frame.distance, c) - 0.02f * std::abs(static_cast<float>(j));
+          if (v > best) best = v, best_p = c;
+        }
+        next = best_p;
+        d = normalized(0.85f * d + 0.15f * normalized(next - p));
+        next = p + d;
+      }
+      len += 1.f;
+      p = next;
+      line.push_back(p);
+    }
+    auto along = [&](float a) {
+      float acc = 0.f;
+      for (std::size_t i = 1; i < line.size(); ++i) {
+        const float seg = static_cast<float>(cv::norm(line[i] - line[i - 1]));
+        if (acc + seg >= a) return line[i - 1] + ((a - acc) / std::max(seg, 1e-6f)) * (line[i] - line[i - 1]);
+        acc += seg;
+      }
+      return line.back();
+    };
+    const float conf = std::min(tg.tip_confidence[0], static_cast<float>(tg.thumb_confidence));
+    fr.tip = kp(tip, tg.tip_confidence[0]);
+    fr.pip = kp(along(static_cast<float>(options.thumb_ip_fw) * fw), conf);
+    fr.mcp = kp(along(static_cast<float>(options.thumb_mcp_fw) * fw), 0.7f * conf);
+    fr.dip = Keypoint{};
+    fr.base = fr.mcp.pos;
+    fr.direction = normalized(tip - fr.mcp.pos);
+    fr.length_px = static_cast<float>(options.thumb_mcp_fw) * fw;
+    fr.width_px = widthAt(index_side, outer_side, tip, ax.dir, static_cast<float>(options.thumb_ip_fw) * fw);
+    fr.centre_line = std::move(line);
+  }
+  return out;
+}
+
+}  // namespace fj::core

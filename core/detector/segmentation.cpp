@@ -1,0 +1,182 @@
+#include "detector/segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "detector/errors.h"
+
+namespace fj::core {
+
+int processingScale(int frame_width, const SegmentationOptions& options) {
+  const double ratio = static_cast<double>(frame_width) / options.processing_width_px;
+  // Round so that the processing width stays within [0.67, 1.33] of the target where possible.
+  return std::max(1, static_cast<int>(std::floor(ratio + 0.25)));
+}
+
+cv::Mat decimate(const cv::Mat& bgr, int scale) {
+  if (scale <= 1) return bgr;
+  const int w = bgr.cols / scale, h = bgr.rows / scale;
+  cv::Mat out;
+  cv::resize(bgr(cv::Rect(0, 0, w * scale, h * scale)), out, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+RateOfChangeLut::RateOfChangeLut(const SegmentationOptions& o)
+    : t_(o.ratio_threshold), t_core_(o.core_ratio_threshold), offset_(o.ratio_offset), table_(256 * 256) {
+  for (int a = 0; a < 256; ++a)
+    for (int b = 0; b < 256; ++b) {
+      const double hi = std::max(a, b) + offset_, lo = std::max(std::min(a, b) + offset_, 1e-9);
+      unsigned short v = hi > t_ * lo ? static_cast<unsigned short>(std::abs(a - b)) : 0;
+      if (hi > t_core_ * lo) v |= kCoreBit;
+      table_[static_cast<std::size_t>(a * 256 + b)] = v;
+    }
+}
+
+SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table,
+                               const RateOfChangeLut& lut, const SegmentationOptions& options) {
+  CV_Assert(small_bgr.type() == CV_8UC3);
+  if (table.image.size() != small_bgr.size())
+    throw Error(ErrorCode::SizeMismatch, "background",
+                "background model is " + std::to_string(table.image.cols) + "x" +
+                    std::to_string(table.image.rows) + " px but the frame is " +
+                    std::to_string(small_bgr.cols) + "x" + std::to_string(small_bgr.rows) + " px");
+  SegmentationResult r;
+  const int w = small_bgr.cols, h = small_bgr.rows;
+  r.change.create(h, w, CV_8U);
+  r.raw_mask.create(h, w, CV_8U);
+
+  // A frame's noise raises the threshold so that sensor noise alone never reaches it.
+  r.change_threshold =
+      std::max(options.min_change, options.noise_factor * table.noise_sigma * std::sqrt(3.0));
+  const int threshold = static_cast<int>(std::ceil(r.change_threshold));
+  // Chromaticity test without division: |a_c * Sb - b_c * Sa| > k * Sa * Sb (fixed point k/1024).
+  const long long chroma_k = std::lround(options.chroma_threshold * 1024.0);
+  const int off = static_cast<int>(std::lround(options.ratio_offset));
+  const unsigned short* t = lut.data();
+  r.core_mask.create(h, w, CV_8U);
+  const int chroma_min_sum = 3 * 40;  // chromaticity of very dark pixels is only noise
+
+  for (int y = 0; y < h; ++y) {
+    const auto* a = small_bgr.ptr<unsigned char>(y);
+    const auto* b = table.image.ptr<unsigned char>(y);
+    auto* out = r.change.ptr<unsigned char>(y);
+    auto* m = r.raw_mask.ptr<unsigned char>(y);
+    auto* core = r.core_mask.ptr<unsigned char>(y);
+    for (int x = 0; x < w; ++x, a += 3, b += 3) {
+      const unsigned short c0 = t[a[0] * 256 + b[0]], c1 = t[a[1] * 256 + b[1]], c2 = t[a[2] * 256 + b[2]];
+      const int s = (c0 & 0xFF) + (c1 & 0xFF) + (c2 & 0xFF);
+      out[x] = static_cast<unsigned char>(std::min(s, 255));
+      bool fg = s >= threshold;
+      core[x] = fg && ((c0 | c1 | c2) & RateOfChangeLut::kCoreBit) ? 255 : 0;
+      if (!fg && chroma_k > 0) {
+        const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
+        if (sa >= chroma_min_sum && sb >= chroma_min_sum) {
+          const long long lim = chroma_k * sa * sb;
+          for (int c = 0; c < 3 && !fg; ++c) {
+            const long long d = static_cast<long long>(a[c] + off) * sb -
+                                static_cast<long long>(b[c] + off) * sa;
+            fg = std::abs(d) * 1024 > lim;
+          }
+        }
+      }
+      m[x] = fg ? 255 : 0;
+    }
+  }
+
+  // Fill gaps in the hand: a median filter, applied only to dark pixels near the hand (shadowed
+  // skin between fingers, dark skin, hair on a dark table fail the ratio test).
+  if (options.fill_median_ksize > 1) {
+    const int k = options.fill_median_ksize;
+    cv::Mat med, near, dark, grey;
+    cv::medianBlur(r.raw_mask, med, k);
+    cv::dilate(r.raw_mask, near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+    cv::cvtColor(small_bgr, grey, cv::COLOR_BGR2GRAY);
+    cv::compare(grey, options.fill_dark_level, dark, cv::CMP_LT);
+    cv::bitwise_and(med, near, med);
+    cv::bitwise_and(med, dark, med);
+    cv::bitwise_or(r.raw_mask, med, r.raw_mask);
+  }
+
+  // The hand is the largest coherent object.
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(r.raw_mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0, best_area = 0;
+  for (int i = 1; i < n; ++i) {
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area > best_area) best_area = area, best = i;
+  }
+  if (best == 0) {
+    r.reason = Reason::NoForeground;
+    return r;
+  }
+  const double min_area = options.min_hand_area_fraction * w * h;
+  if (best_area < min_area) {
+    r.reason = Reason::HandTooSmall;
+    r.area_px = best_area;
+    return r;
+  }
+  cv::Rect box(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
+               stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  cv::Mat component;
+  cv::compare(labels(box), best, component, cv::CMP_EQ);
+  if (options.refine_boundary) {
+    // Between the certain hand (core ratio) and the certain table (well outside anything that
+    // changed) lies a band of soft cast shadow, pale nail and mixed pixels. Flooding the colour
+    // gradient from both seeds (watershed) puts the boundary on the strongest edge in that band:
+    // skin to shadow is sharp, shadow to table soft, nail to table sharp.
+    const int margin = 3;
+    const cv::Rect roi = (box + cv::Size(2 * margin, 2 * margin) - cv::Point(margin, margin)) &
+                         cv::Rect(0, 0, w, h);
+    cv::Mat comp_roi = cv::Mat::zeros(roi.size(), CV_8U);
+    component.copyTo(comp_roi(box - roi.tl()));
+    cv::Mat seed_hand, seed_table;
+    cv::bitwise_and(r.core_mask(roi), comp_roi, seed_hand);
+    cv::erode(seed_hand, seed_hand, cv::Mat());
+    const int core_px = cv::countNonZero(seed_hand);
+    if (core_px > 0.3 * best_area) {
+      cv::dilate(comp_roi, seed_table, cv::Mat(), cv::Point(-1, -1), 2);
+      cv::Mat markers(roi.size(), CV_32S, cv::Scalar(0));
+      markers.setTo(1, seed_table == 0);
+      markers.setTo(2, seed_hand);
+      // watershed() overwrites the outermost pixel ring with boundary labels: pad by one pixel so
+      // that a hand touching the image edge keeps touching it.
+      cv::Mat img, padded;
+      cv::copyMakeBorder(small_bgr(roi), img, 1, 1, 1, 1, cv::BORDER_REPLICATE);
+      cv::copyMakeBorder(markers, padded, 1, 1, 1, 1, cv::BORDER_REPLICATE);
+      cv::watershed(img, padded);
+      cv::Mat hand = padded(cv::Rect(1, 1, roi.width, roi.height)) == 2;
+      // Keep the connected piece that holds the seed.
+      cv::Mat lab2, st2, ce2;
+      const int n2 = cv::connectedComponentsWithStats(hand, lab2, st2, ce2, 8, CV_32S);
+      int b2 = 0, a2 = 0;
+      for (int i = 1; i < n2; ++i)
+        if (st2.at<int>(i, cv::CC_STAT_AREA) > a2) a2 = st2.at<int>(i, cv::CC_STAT_AREA), b2 = i;
+      if (b2 > 0 && a2 >= min_area) {
+        box = cv::Rect(st2.at<int>(b2, cv::CC_STAT_LEFT), st2.at<int>(b2, cv::CC_STAT_TOP),
+                       st2.at<int>(b2, cv::CC_STAT_WIDTH), st2.at<int>(b2, cv::CC_STAT_HEIGHT));
+        cv::compare(lab2(box), b2, component, cv::CMP_EQ);
+        box += roi.tl();
+      }
+    }
+  }
+  // Trace the outer boundary of that component inside its bounding box, then fill it: holes
+  // (rings, reflections, nail polish) belong to the hand.
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(component, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, box.tl());
+  if (contours.empty()) {
+    r.reason = Reason::NoForeground;
+    return r;
+  }
+  auto largest = std::max_element(contours.begin(), contours.end(),
+                                  [](const auto& p, const auto& q) { return p.size() < q.size(); });
+  r.contour = std::move(*largest);
+  r.mask = cv::Mat::zeros(h, w, CV_8U);
+  const std::vector<std::vector<cv::Point>> one = {r.contour};
+  cv::drawContours(r.mask, one, 0, cv::Scalar(255), cv::FILLED);
+  r.area_px = cv::countNonZero(r.mask(box));
+  r.found = true;
+  return r;
+}
+
+}  // namespace fj::core

@@ -1,0 +1,21 @@
+# Test suite: GoogleTest for core and the CLI, QtTest for the UI, Google Benchmark in benchmarks/.
+include(GoogleTest)
+
+# Real photos (../shared/data by default); tests that need them skip with a message when absent.
+set(FJ_TEST_DATA_DIR "${FJ_DATA_DIR}")
+
+# fj_add_gtest(name SOURCES ... LIBS ...): one GoogleTest executable registered with CTest.
+function(fj_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FJ_DATA_DIR="${FJ_TEST_DATA_DIR}"
+    FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  fj_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+if(FJ_BUILD_TESTS)
+  add_subdirectory(core)
+endif()
