@@ -1,5 +1,6 @@
 # fingerjoint::io - file formats on top of the detector: detection JSON, COCO keypoint datasets.
 add_library(fj_io
+  coco.cpp
   result_json.cpp
 )
 add_library(fingerjoint::io ALIAS fj_io)

@@ -7,9 +7,15 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-double r2(double v) { return std::round(v * 100.0) / 100.0; }
-json pt(cv::Point2f p) { return json::array({r2(p.x), r2(p.y)}); }
-json kpt(const Keypoint& k) { return k.valid ? pt(k.pos) : json(nullptr); }
+double r2(double v) {
+  return std::round(v * 100.0) / 100.0;
+}
+json pt(cv::Point2f p) {
+  return json::array({r2(p.x), r2(p.y)});
+}
+json kpt(const Keypoint& k) {
+  return k.valid ? pt(k.pos) : json(nullptr);
+}
 
 json timing(const StageTimes& t) {
   return json{{"preprocessing", r2(t.preprocessing_ms * 10) / 10},
@@ -39,15 +45,16 @@ json resultToJson(const DetectionResult& r, const std::string& file) {
   if (r.hasJoints()) {
     for (Finger f : kAllFingers) {
       const FingerResult& fr = r.fingers[idx(f)];
-      fingers[std::string(toString(f))] = json{
-          {"tip", kpt(fr.tip)},
-          {"pip", kpt(fr.pip)},
-          {"dip", kpt(fr.dip)},
-          {"mcp", kpt(fr.mcp)},
-          {"confidence", json{{"tip", r2(fr.tip.confidence)}, {"pip", r2(fr.pip.confidence)},
-                              {"dip", r2(fr.dip.confidence)}, {"mcp", r2(fr.mcp.confidence)}}},
-          {"length_px", r2(fr.length_px)},
-          {"width_px", r2(fr.width_px)}};
+      fingers[std::string(toString(f))] = json{{"tip", kpt(fr.tip)},
+                                               {"pip", kpt(fr.pip)},
+                                               {"dip", kpt(fr.dip)},
+                                               {"mcp", kpt(fr.mcp)},
+                                               {"confidence", json{{"tip", r2(fr.tip.confidence)},
+                                                                   {"pip", r2(fr.pip.confidence)},
+                                                                   {"dip", r2(fr.dip.confidence)},
+                                                                   {"mcp", r2(fr.mcp.confidence)}}},
+                                               {"length_px", r2(fr.length_px)},
+                                               {"width_px", r2(fr.width_px)}};
     }
     for (const Keypoint& g : r.gaps) gaps.push_back(kpt(g));
   }
@@ -55,7 +62,8 @@ json resultToJson(const DetectionResult& r, const std::string& file) {
   j["gaps"] = gaps;
   if (r.palm_radius_px > 0) {
     j["centre"] = pt(r.centre);
-    j["axis_main"] = json::array({r2(r.axis_main.x * 1000) / 1000, r2(r.axis_main.y * 1000) / 1000});
+    j["axis_main"] =
+        json::array({r2(r.axis_main.x * 1000) / 1000, r2(r.axis_main.y * 1000) / 1000});
     j["palm_centre"] = pt(r.palm_centre);
     j["palm_radius_px"] = r2(r.palm_radius_px);
     j["hand_touches_border"] = r.hand_touches_border;
@@ -64,7 +72,8 @@ json resultToJson(const DetectionResult& r, const std::string& file) {
   return j;
 }
 
-json errorEntry(const std::string& file, const std::string& reason_code, const std::string& message) {
+json errorEntry(const std::string& file, const std::string& reason_code,
+                const std::string& message) {
   json j;
   j["file"] = file;
   j["width"] = nullptr;

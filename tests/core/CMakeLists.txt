@@ -2,3 +2,8 @@ fj_add_gtest(fj_core_tests
   SOURCES
     detector_options_test.cpp
   LIBS fj_core)
+
+fj_add_gtest(fj_io_tests
+  SOURCES
+    coco_test.cpp
+  LIBS fj_io)

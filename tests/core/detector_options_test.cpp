@@ -8,7 +8,9 @@
 namespace fj::core {
 namespace {
 
-TEST(DetectorOptions, DefaultsPassCheck) { EXPECT_NO_THROW(DetectorOptions{}.check()); }
+TEST(DetectorOptions, DefaultsPassCheck) {
+  EXPECT_NO_THROW(DetectorOptions{}.check());
+}
 
 TEST(DetectorOptions, OutOfRangeNamesTheParameter) {
   DetectorOptions o;
@@ -33,7 +35,8 @@ TEST(DetectorOptions, YamlRoundTripKeepsEveryParameter) {
 }
 
 TEST(DetectorOptions, UnknownKeyIsRefused) {
-  const std::string yaml = "%YAML:1.0\n---\nfingerjoint_detector_options:\n  segmentation:\n    ratio_treshold: 1.3\n";
+  const std::string yaml =
+      "%YAML:1.0\n---\nfingerjoint_detector_options:\n  segmentation:\n    ratio_treshold: 1.3\n";
   EXPECT_THROW(DetectorOptions::fromYaml(yaml, "typo.yaml"), Error);
 }
 
