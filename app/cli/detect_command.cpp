@@ -26,7 +26,9 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
     if (args.overlay_dir) {
       std::error_code ec;
       fs::create_directories(*args.overlay_dir, ec);
-      if (ec) throw Error(core::ErrorCode::WriteFailed, args.overlay_dir->string(), "cannot create folder: " + ec.message());
+      if (ec)
+        throw Error(core::ErrorCode::WriteFailed, args.overlay_dir->string(),
+                    "cannot create folder: " + ec.message());
     }
   } catch (const Error& e) {
     err << "fingerjoint-cli detect: " << e.what() << "\n";
@@ -41,7 +43,8 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
       image = core::loadImage(file);
     } catch (const Error& e) {
       const bool unsupported = e.code() == core::ErrorCode::ImageUnsupported;
-      images.push_back(core::errorEntry(file, unsupported ? "image_unsupported" : "image_unreadable", e.what()));
+      images.push_back(
+          core::errorEntry(file, unsupported ? "image_unsupported" : "image_unreadable", e.what()));
       err << "fingerjoint-cli detect: " << e.what() << "\n";
       ++failed;
       continue;

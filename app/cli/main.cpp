@@ -5,15 +5,18 @@
 #include "commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"FingerJoint: finger joint detection for autonomous ultrasound scans", "fingerjoint-cli"};
+  CLI::App app{"FingerJoint: finger joint detection for autonomous ultrasound scans",
+               "fingerjoint-cli"};
   app.set_version_flag("--version", std::string("fingerjoint-cli ") + FJ_VERSION);
   app.require_subcommand(1);
 
   fj::cli::DetectArgs detect;
   std::string background, options_file, overlay;
-  auto* d = app.add_subcommand("detect", "Detect the hand, fingertips, gaps and joints in images and write JSON");
+  auto* d = app.add_subcommand(
+      "detect", "Detect the hand, fingertips, gaps and joints in images and write JSON");
   d->add_option("images", detect.images, "Image files (PNG, JPEG, ...)")->required();
-  d->add_option("--background", background, "Empty-table frame of the same size (else estimated per image)");
+  d->add_option("--background", background,
+                "Empty-table frame of the same size (else estimated per image)");
   d->add_option("--options", options_file, "Detector options (YAML)");
   d->add_flag("--no-verify", detect.no_verify, "Report joints whatever verification would say");
   d->add_flag("--palm-up", detect.palm_up, "The palm faces the camera (flips left and right)");

@@ -25,7 +25,10 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
     throw Error(ErrorCode::WriteFailed, path.string(), reason);
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error(ErrorCode::WriteFailed, path.string(), std::string("cannot create a file in ") + dir.string() + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw Error(
+        ErrorCode::WriteFailed, path.string(),
+        std::string("cannot create a file in ") + dir.string() + ": " + std::strerror(errno));
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {

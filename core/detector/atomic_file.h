@@ -1,5 +1,5 @@
-// Write-then-rename file output for files users care about (labels, sessions, calibrations, reports):
-// a crash or a full disk never leaves a half-written file in place of the old one.
+// Write-then-rename file output for files users care about (labels, sessions, calibrations,
+// reports): a crash or a full disk never leaves a half-written file in place of the old one.
 #pragma once
 
 #include <filesystem>
@@ -7,8 +7,9 @@
 
 namespace fj::core {
 
-// Writes `content` to a temporary file beside `path`, flushes it to disk and renames it over `path`.
-// Throws Error(WriteFailed) naming the path when any step fails; the old file is then untouched.
+// Writes `content` to a temporary file beside `path`, flushes it to disk and renames it over
+// `path`. Throws Error(WriteFailed) naming the path when any step fails; the old file is then
+// untouched.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 // Reads a whole file. Throws Error(FileNotFound / FileUnreadable) naming the path.

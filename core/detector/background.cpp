@@ -87,9 +87,10 @@ TableModel estimateTableFromBorder(const cv::Mat& small_bgr, double border_fract
   std::vector<Sample> samples;
   samples.reserve(static_cast<std::size_t>(2 * (w + h) * band / step + 16));
   auto push = [&](int x, int y, const cv::Vec3b& px) {
-    samples.push_back({static_cast<float>(x * sx - 1.0), static_cast<float>(y * sy - 1.0),
-                       {static_cast<float>(px[0]), static_cast<float>(px[1]),
-                        static_cast<float>(px[2])}});
+    samples.push_back(
+        {static_cast<float>(x * sx - 1.0),
+         static_cast<float>(y * sy - 1.0),
+         {static_cast<float>(px[0]), static_cast<float>(px[1]), static_cast<float>(px[2])}});
   };
   for (int y = 0; y < h; ++y) {
     const auto* row = small_bgr.ptr<cv::Vec3b>(y);

@@ -19,11 +19,11 @@ struct Keypoint {
 };
 
 struct FingerResult {
-  Keypoint tip, dip, pip, mcp;  // thumb: pip is the IP joint, dip is not valid
-  cv::Point2f base{0.f, 0.f};       // end of the finger vector between its gaps, image px
-  cv::Point2f direction{0.f, 0.f};  // unit vector from the base towards the tip
-  float length_px = 0.f;            // tip to base along the finger, image px
-  float width_px = 0.f;             // width across the PIP, image px (0 when not measured)
+  Keypoint tip, dip, pip, mcp;           // thumb: pip is the IP joint, dip is not valid
+  cv::Point2f base{0.f, 0.f};            // end of the finger vector between its gaps, image px
+  cv::Point2f direction{0.f, 0.f};       // unit vector from the base towards the tip
+  float length_px = 0.f;                 // tip to base along the finger, image px
+  float width_px = 0.f;                  // width across the PIP, image px (0 when not measured)
   std::vector<cv::Point2f> centre_line;  // thumb: its traced centre line, tip first, image px
 
   const Keypoint& joint(JointKind k) const;
@@ -51,12 +51,13 @@ struct DetectionResult {
   std::array<Keypoint, kGapCount> gaps;  // thumb-index, index-middle, middle-ring, ring-little
   float finger_width_px = 0.f;           // detector's estimate, middle finger across its PIP
 
-  std::vector<cv::Point> contour;        // hand outline (forearm cut off), image px
+  std::vector<cv::Point> contour;  // hand outline (forearm cut off), image px
   std::vector<cv::Point2f> tip_candidates;
-  std::array<std::vector<cv::Point2f>, kGapCount> gap_splits;  // valleys traced between touching fingers
-  cv::Point2f centre{0.f, 0.f};          // centre of mass of the hand, image px
-  cv::Point2f axis_main{0.f, 0.f};       // unit, wrist -> fingers
-  cv::Point2f axis_minor{0.f, 0.f};      // unit, axis_main turned +90 deg
+  std::array<std::vector<cv::Point2f>, kGapCount>
+      gap_splits;                    // valleys traced between touching fingers
+  cv::Point2f centre{0.f, 0.f};      // centre of mass of the hand, image px
+  cv::Point2f axis_main{0.f, 0.f};   // unit, wrist -> fingers
+  cv::Point2f axis_minor{0.f, 0.f};  // unit, axis_main turned +90 deg
   float sd_main_px = 0.f, sd_minor_px = 0.f;
   cv::Point2f palm_centre{0.f, 0.f};
   float palm_radius_px = 0.f;

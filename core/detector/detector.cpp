@@ -48,7 +48,9 @@ Keypoint scaled(const Keypoint& k, int scale) {
 
 }  // namespace
 
-Detector::Detector(const DetectorOptions& options) { setOptions(options); }
+Detector::Detector(const DetectorOptions& options) {
+  setOptions(options);
+}
 
 void Detector::setOptions(const DetectorOptions& options) {
   options.check();
@@ -90,8 +92,9 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
   res.image_size = frame.size();
   if (hasBackground() && background_.size() != frame.size())
     return fail(Status::Error, Reason::BackgroundSizeMismatch,
-                "background is " + std::to_string(background_.cols) + "x" + std::to_string(background_.rows) +
-                    " px but the image is " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " px");
+                "background is " + std::to_string(background_.cols) + "x" +
+                    std::to_string(background_.rows) + " px but the image is " +
+                    std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " px");
   const int scale = processingScale(frame.cols, options_.segmentation);
   res.processing_scale = scale;
   DetectionTrace local;
@@ -104,9 +107,10 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
     }
     t.table.image = background_small_;
     t.table.estimated = false;
-    t.table.noise_sigma = background_noise_ > 0.0
-                              ? background_noise_
-                              : noiseAgainst(t.small, background_small_, options_.segmentation.border_fraction);
+    t.table.noise_sigma =
+        background_noise_ > 0.0
+            ? background_noise_
+            : noiseAgainst(t.small, background_small_, options_.segmentation.border_fraction);
   } else {
     t.table = estimateTableFromBorder(t.small, options_.segmentation.border_fraction);
   }
@@ -137,7 +141,8 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
     res.contour.reserve(seg.contour.size() / step + 1);
     for (std::size_t i = 0; i < seg.contour.size(); i += step) {
       const cv::Point2f p = toImagePx(cv::Point2f(seg.contour[i]), scale);
-      res.contour.emplace_back(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+      res.contour.emplace_back(static_cast<int>(std::lround(p.x)),
+                               static_cast<int>(std::lround(p.y)));
     }
   }
   if (!hf.valid) return finish(Status::Rejected, {hf.reason.value_or(Reason::WristNotFound)});
@@ -199,16 +204,22 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
 
 const Keypoint& FingerResult::joint(JointKind k) const {
   switch (k) {
-    case JointKind::Tip: return tip;
-    case JointKind::Dip: return dip;
-    case JointKind::Pip: return pip;
-    case JointKind::Mcp: return mcp;
+    case JointKind::Tip:
+      return tip;
+    case JointKind::Dip:
+      return dip;
+    case JointKind::Pip:
+      return pip;
+    case JointKind::Mcp:
+      return mcp;
   }
   return tip;
 }
 
 bool DetectionResult::hasJoints() const {
-  return std::all_of(fingers.begin(), fingers.end(), [](const FingerResult& f) { return f.tip.valid && f.pip.valid && f.mcp.valid; });
+  return std::all_of(fingers.begin(), fingers.end(), [](const FingerResult& f) {
+    return f.tip.valid && f.pip.valid && f.mcp.valid;
+  });
 }
 
 bool DetectionResult::hasReason(Reason r) const {

@@ -31,18 +31,19 @@ class Detector {
   const DetectorOptions& options() const { return options_; }
 
   // The stored empty-table frame (any format toBgr8 accepts; throws Error as toBgr8 does). Frames
-  // of another size are reported as errors (BackgroundSizeMismatch). An empty Mat clears it; without
-  // it the table is estimated from each frame's border.
+  // of another size are reported as errors (BackgroundSizeMismatch). An empty Mat clears it;
+  // without it the table is estimated from each frame's border.
   void setBackground(const cv::Mat& background, double noise_sigma = 0.0);
   bool hasBackground() const { return !background_.empty(); }
   const cv::Mat& background() const { return background_; }
 
-  // Runs all stages. Never throws for bad frames: they give Status::Error with a reason and message.
+  // Runs all stages. Never throws for bad frames: they give Status::Error with a reason and
+  // message.
   DetectionResult detect(const cv::Mat& frame, DetectionTrace* trace = nullptr);
 
  private:
   DetectorOptions options_;
-  cv::Mat background_;        // BGR8, full size
+  cv::Mat background_;  // BGR8, full size
   double background_noise_ = 0.0;
   cv::Mat background_small_;  // decimated at background_scale_
   int background_scale_ = 0;

@@ -14,42 +14,48 @@ namespace {
 using T = ParameterInfo::Type;
 
 // FJ_PARAM(member path, key, type, min, max, unit, description)
-#define FJ_PARAM(path, key, type, lo, hi, unit, desc)                                      \
-  ParameterInfo {                                                                          \
-    key, desc, unit, type, lo, hi,                                                         \
-        [](const DetectorOptions& o) -> double { return static_cast<double>(o.path); },    \
-        [](DetectorOptions& o, double v) {                                                 \
-          o.path = static_cast<std::remove_reference_t<decltype(o.path)>>(                 \
-              type == T::Integer ? std::lround(v) : v);                                    \
-        }                                                                                  \
+#define FJ_PARAM(path, key, type, lo, hi, unit, desc)                                   \
+  ParameterInfo {                                                                       \
+    key, desc, unit, type, lo, hi,                                                      \
+        [](const DetectorOptions& o) -> double { return static_cast<double>(o.path); }, \
+        [](DetectorOptions& o, double v) {                                              \
+          o.path = static_cast<std::remove_reference_t<decltype(o.path)>>(              \
+              type == T::Integer ? std::lround(v) : v);                                 \
+        }                                                                               \
   }
-#define FJ_BOOL(path, key, desc)                                                           \
-  ParameterInfo {                                                                          \
-    key, desc, "", T::Boolean, 0, 1,                                                       \
-        [](const DetectorOptions& o) -> double { return o.path ? 1.0 : 0.0; },             \
-        [](DetectorOptions& o, double v) { o.path = v != 0.0; }                            \
+#define FJ_BOOL(path, key, desc)                                               \
+  ParameterInfo {                                                              \
+    key, desc, "", T::Boolean, 0, 1,                                           \
+        [](const DetectorOptions& o) -> double { return o.path ? 1.0 : 0.0; }, \
+        [](DetectorOptions& o, double v) { o.path = v != 0.0; }                \
   }
 
 const std::vector<ParameterInfo>& table() {
   static const std::vector<ParameterInfo> params = {
       // Segmentation
       FJ_PARAM(segmentation.processing_width_px, "segmentation.processing_width_px", T::Integer, 64,
-               4096, "px", "Frames wider than about 1.5 times this are decimated by an integer factor"),
+               4096, "px",
+               "Frames wider than about 1.5 times this are decimated by an integer factor"),
       FJ_PARAM(segmentation.ratio_threshold, "segmentation.ratio_threshold", T::Real, 1.01, 4.0,
                "ratio", "Rate of change t: a colour channel changed when max(a,b)/min(a,b) > t"),
       FJ_PARAM(segmentation.ratio_offset, "segmentation.ratio_offset", T::Real, 0.0, 64.0,
-               "grey levels", "Added to both values before the ratio, to ignore noise on dark tables"),
+               "grey levels",
+               "Added to both values before the ratio, to ignore noise on dark tables"),
       FJ_PARAM(segmentation.min_change, "segmentation.min_change", T::Real, 1.0, 765.0,
-               "grey levels", "Summed change of the changed channels that makes a pixel part of the hand"),
+               "grey levels",
+               "Summed change of the changed channels that makes a pixel part of the hand"),
       FJ_PARAM(segmentation.noise_factor, "segmentation.noise_factor", T::Real, 0.0, 50.0, "sigma",
                "The change threshold is raised to this many noise sigmas of the frame"),
       FJ_PARAM(segmentation.chroma_threshold, "segmentation.chroma_threshold", T::Real, 0.0, 1.0,
-               "chromaticity", "Colour change that marks a pixel as hand even without a large "
+               "chromaticity",
+               "Colour change that marks a pixel as hand even without a large "
                "intensity change (0 switches it off)"),
-      FJ_PARAM(segmentation.core_ratio_threshold, "segmentation.core_ratio_threshold", T::Real, 1.01,
-               8.0, "ratio", "A channel ratio beyond this marks certain hand (seed of the boundary refinement)"),
+      FJ_PARAM(segmentation.core_ratio_threshold, "segmentation.core_ratio_threshold", T::Real,
+               1.01, 8.0, "ratio",
+               "A channel ratio beyond this marks certain hand (seed of the boundary refinement)"),
       FJ_BOOL(segmentation.refine_boundary, "segmentation.refine_boundary",
-              "Move the hand boundary onto the strongest edge (removes soft shadows, keeps pale nails)"),
+              "Move the hand boundary onto the strongest edge (removes soft shadows, keeps pale "
+              "nails)"),
       FJ_PARAM(segmentation.fill_median_ksize, "segmentation.fill_median_ksize", T::Integer, 1, 15,
                "proc px", "Median filter size for filling dark gaps near the hand (odd; 1 = off)"),
       FJ_PARAM(segmentation.fill_dark_level, "segmentation.fill_dark_level", T::Real, 0.0, 255.0,
@@ -57,12 +63,14 @@ const std::vector<ParameterInfo>& table() {
       FJ_PARAM(segmentation.min_hand_area_fraction, "segmentation.min_hand_area_fraction", T::Real,
                0.001, 0.9, "fraction", "Smallest hand area, as a fraction of the image area"),
       FJ_PARAM(segmentation.border_fraction, "segmentation.border_fraction", T::Real, 0.005, 0.25,
-               "fraction", "Width of the border band that estimates the table without a background frame"),
+               "fraction",
+               "Width of the border band that estimates the table without a background frame"),
       // Hand frame
       FJ_PARAM(hand_frame.wrist_width_ratio, "hand_frame.wrist_width_ratio", T::Real, 0.3, 1.0,
                "ratio", "A narrowing below this fraction of the palm width is taken as the wrist"),
       FJ_PARAM(hand_frame.border_contact_fraction, "hand_frame.border_contact_fraction", T::Real,
-               0.0, 2.0, "ratio", "Contact with the image edge longer than this fraction of the palm "
+               0.0, 2.0, "ratio",
+               "Contact with the image edge longer than this fraction of the palm "
                "width marks the forearm side"),
       FJ_BOOL(hand_frame.palm_faces_camera, "hand_frame.palm_faces_camera",
               "The palm faces the camera (flips left and right)"),
@@ -78,20 +86,34 @@ const std::vector<ParameterInfo>& table() {
       FJ_PARAM(tips_gaps.valley_max_length, "tips_gaps.valley_max_length", T::Real, 0.0, 6.0, "FW",
                "How far a gap between touching fingers may be extended along the valley"),
       // Joints
-      FJ_PARAM(joints.pip_ratio[0], "joints.index_pip_ratio", T::Real, 0.2, 1.0, "of L", "Index: tip to PIP over finger length"),
-      FJ_PARAM(joints.pip_ratio[1], "joints.middle_pip_ratio", T::Real, 0.2, 1.0, "of L", "Middle: tip to PIP over finger length"),
-      FJ_PARAM(joints.pip_ratio[2], "joints.ring_pip_ratio", T::Real, 0.2, 1.0, "of L", "Ring: tip to PIP over finger length"),
-      FJ_PARAM(joints.pip_ratio[3], "joints.little_pip_ratio", T::Real, 0.2, 1.0, "of L", "Little: tip to PIP over finger length"),
-      FJ_PARAM(joints.dip_ratio[0], "joints.index_dip_ratio", T::Real, 0.05, 0.8, "of L", "Index: tip to DIP over finger length"),
-      FJ_PARAM(joints.dip_ratio[1], "joints.middle_dip_ratio", T::Real, 0.05, 0.8, "of L", "Middle: tip to DIP over finger length"),
-      FJ_PARAM(joints.dip_ratio[2], "joints.ring_dip_ratio", T::Real, 0.05, 0.8, "of L", "Ring: tip to DIP over finger length"),
-      FJ_PARAM(joints.dip_ratio[3], "joints.little_dip_ratio", T::Real, 0.05, 0.8, "of L", "Little: tip to DIP over finger length"),
-      FJ_PARAM(joints.mcp_ratio[0], "joints.index_mcp_ratio", T::Real, 0.8, 2.0, "of L", "Index: tip to MCP over finger length"),
-      FJ_PARAM(joints.mcp_ratio[1], "joints.middle_mcp_ratio", T::Real, 0.8, 2.0, "of L", "Middle: tip to MCP over finger length"),
-      FJ_PARAM(joints.mcp_ratio[2], "joints.ring_mcp_ratio", T::Real, 0.8, 2.0, "of L", "Ring: tip to MCP over finger length"),
-      FJ_PARAM(joints.mcp_ratio[3], "joints.little_mcp_ratio", T::Real, 0.8, 2.0, "of L", "Little: tip to MCP over finger length"),
-      FJ_PARAM(joints.thumb_ip_fw, "joints.thumb_ip_fw", T::Real, 0.3, 4.0, "FW", "Thumb: tip to IP along its centre line"),
-      FJ_PARAM(joints.thumb_mcp_fw, "joints.thumb_mcp_fw", T::Real, 0.6, 8.0, "FW", "Thumb: tip to MCP along its centre line"),
+      FJ_PARAM(joints.pip_ratio[0], "joints.index_pip_ratio", T::Real, 0.2, 1.0, "of L",
+               "Index: tip to PIP over finger length"),
+      FJ_PARAM(joints.pip_ratio[1], "joints.middle_pip_ratio", T::Real, 0.2, 1.0, "of L",
+               "Middle: tip to PIP over finger length"),
+      FJ_PARAM(joints.pip_ratio[2], "joints.ring_pip_ratio", T::Real, 0.2, 1.0, "of L",
+               "Ring: tip to PIP over finger length"),
+      FJ_PARAM(joints.pip_ratio[3], "joints.little_pip_ratio", T::Real, 0.2, 1.0, "of L",
+               "Little: tip to PIP over finger length"),
+      FJ_PARAM(joints.dip_ratio[0], "joints.index_dip_ratio", T::Real, 0.05, 0.8, "of L",
+               "Index: tip to DIP over finger length"),
+      FJ_PARAM(joints.dip_ratio[1], "joints.middle_dip_ratio", T::Real, 0.05, 0.8, "of L",
+               "Middle: tip to DIP over finger length"),
+      FJ_PARAM(joints.dip_ratio[2], "joints.ring_dip_ratio", T::Real, 0.05, 0.8, "of L",
+               "Ring: tip to DIP over finger length"),
+      FJ_PARAM(joints.dip_ratio[3], "joints.little_dip_ratio", T::Real, 0.05, 0.8, "of L",
+               "Little: tip to DIP over finger length"),
+      FJ_PARAM(joints.mcp_ratio[0], "joints.index_mcp_ratio", T::Real, 0.8, 2.0, "of L",
+               "Index: tip to MCP over finger length"),
+      FJ_PARAM(joints.mcp_ratio[1], "joints.middle_mcp_ratio", T::Real, 0.8, 2.0, "of L",
+               "Middle: tip to MCP over finger length"),
+      FJ_PARAM(joints.mcp_ratio[2], "joints.ring_mcp_ratio", T::Real, 0.8, 2.0, "of L",
+               "Ring: tip to MCP over finger length"),
+      FJ_PARAM(joints.mcp_ratio[3], "joints.little_mcp_ratio", T::Real, 0.8, 2.0, "of L",
+               "Little: tip to MCP over finger length"),
+      FJ_PARAM(joints.thumb_ip_fw, "joints.thumb_ip_fw", T::Real, 0.3, 4.0, "FW",
+               "Thumb: tip to IP along its centre line"),
+      FJ_PARAM(joints.thumb_mcp_fw, "joints.thumb_mcp_fw", T::Real, 0.6, 8.0, "FW",
+               "Thumb: tip to MCP along its centre line"),
       // Verification
       FJ_BOOL(verification.enabled, "verification.enabled", "Reject implausible hands"),
       FJ_PARAM(verification.joint_outside_tolerance_fw, "verification.joint_outside_tolerance_fw",
@@ -100,20 +122,34 @@ const std::vector<ParameterInfo>& table() {
                0.0, 3.0, "FW", "Neighbouring MCP joints closer than this overlap"),
       FJ_PARAM(verification.max_finger_spread_deg, "verification.max_finger_spread_deg", T::Real,
                5.0, 180.0, "deg", "Widest plausible angle between neighbouring long fingers"),
-      FJ_PARAM(verification.little_to_middle[0], "verification.little_to_middle_min", T::Real, 0.1, 2.0, "ratio", "Shortest plausible little/middle length ratio"),
-      FJ_PARAM(verification.little_to_middle[1], "verification.little_to_middle_max", T::Real, 0.1, 2.0, "ratio", "Longest plausible little/middle length ratio"),
-      FJ_PARAM(verification.index_to_middle[0], "verification.index_to_middle_min", T::Real, 0.1, 2.0, "ratio", "Shortest plausible index/middle length ratio"),
-      FJ_PARAM(verification.index_to_middle[1], "verification.index_to_middle_max", T::Real, 0.1, 2.0, "ratio", "Longest plausible index/middle length ratio"),
-      FJ_PARAM(verification.ring_to_middle[0], "verification.ring_to_middle_min", T::Real, 0.1, 2.0, "ratio", "Shortest plausible ring/middle length ratio"),
-      FJ_PARAM(verification.ring_to_middle[1], "verification.ring_to_middle_max", T::Real, 0.1, 2.0, "ratio", "Longest plausible ring/middle length ratio"),
-      FJ_PARAM(verification.finger_width_ratio[0], "verification.finger_width_ratio_min", T::Real, 0.1, 1.0, "ratio", "Narrowest plausible finger, relative to the median width"),
-      FJ_PARAM(verification.finger_width_ratio[1], "verification.finger_width_ratio_max", T::Real, 1.0, 5.0, "ratio", "Widest plausible finger, relative to the median width"),
-      FJ_PARAM(verification.middle_length_fw[0], "verification.middle_length_fw_min", T::Real, 0.5, 20.0, "FW", "Shortest plausible middle finger"),
-      FJ_PARAM(verification.middle_length_fw[1], "verification.middle_length_fw_max", T::Real, 0.5, 20.0, "FW", "Longest plausible middle finger"),
-      FJ_PARAM(verification.tip_distance_r[0], "verification.tip_distance_min", T::Real, 0.0, 20.0, "palm radii", "Nearest plausible fingertip to the palm centre"),
-      FJ_PARAM(verification.tip_distance_r[1], "verification.tip_distance_max", T::Real, 0.0, 20.0, "palm radii", "Farthest plausible fingertip from the palm centre"),
-      FJ_PARAM(verification.mcp_distance_r[0], "verification.mcp_distance_min", T::Real, 0.0, 20.0, "palm radii", "Nearest plausible MCP joint to the palm centre"),
-      FJ_PARAM(verification.mcp_distance_r[1], "verification.mcp_distance_max", T::Real, 0.0, 20.0, "palm radii", "Farthest plausible MCP joint from the palm centre"),
+      FJ_PARAM(verification.little_to_middle[0], "verification.little_to_middle_min", T::Real, 0.1,
+               2.0, "ratio", "Shortest plausible little/middle length ratio"),
+      FJ_PARAM(verification.little_to_middle[1], "verification.little_to_middle_max", T::Real, 0.1,
+               2.0, "ratio", "Longest plausible little/middle length ratio"),
+      FJ_PARAM(verification.index_to_middle[0], "verification.index_to_middle_min", T::Real, 0.1,
+               2.0, "ratio", "Shortest plausible index/middle length ratio"),
+      FJ_PARAM(verification.index_to_middle[1], "verification.index_to_middle_max", T::Real, 0.1,
+               2.0, "ratio", "Longest plausible index/middle length ratio"),
+      FJ_PARAM(verification.ring_to_middle[0], "verification.ring_to_middle_min", T::Real, 0.1, 2.0,
+               "ratio", "Shortest plausible ring/middle length ratio"),
+      FJ_PARAM(verification.ring_to_middle[1], "verification.ring_to_middle_max", T::Real, 0.1, 2.0,
+               "ratio", "Longest plausible ring/middle length ratio"),
+      FJ_PARAM(verification.finger_width_ratio[0], "verification.finger_width_ratio_min", T::Real,
+               0.1, 1.0, "ratio", "Narrowest plausible finger, relative to the median width"),
+      FJ_PARAM(verification.finger_width_ratio[1], "verification.finger_width_ratio_max", T::Real,
+               1.0, 5.0, "ratio", "Widest plausible finger, relative to the median width"),
+      FJ_PARAM(verification.middle_length_fw[0], "verification.middle_length_fw_min", T::Real, 0.5,
+               20.0, "FW", "Shortest plausible middle finger"),
+      FJ_PARAM(verification.middle_length_fw[1], "verification.middle_length_fw_max", T::Real, 0.5,
+               20.0, "FW", "Longest plausible middle finger"),
+      FJ_PARAM(verification.tip_distance_r[0], "verification.tip_distance_min", T::Real, 0.0, 20.0,
+               "palm radii", "Nearest plausible fingertip to the palm centre"),
+      FJ_PARAM(verification.tip_distance_r[1], "verification.tip_distance_max", T::Real, 0.0, 20.0,
+               "palm radii", "Farthest plausible fingertip from the palm centre"),
+      FJ_PARAM(verification.mcp_distance_r[0], "verification.mcp_distance_min", T::Real, 0.0, 20.0,
+               "palm radii", "Nearest plausible MCP joint to the palm centre"),
+      FJ_PARAM(verification.mcp_distance_r[1], "verification.mcp_distance_max", T::Real, 0.0, 20.0,
+               "palm radii", "Farthest plausible MCP joint from the palm centre"),
   };
   return params;
 }
@@ -132,7 +168,9 @@ std::string formatValue(const ParameterInfo& p, double v) {
 
 }  // namespace
 
-std::span<const ParameterInfo> parameterTable() { return table(); }
+std::span<const ParameterInfo> parameterTable() {
+  return table();
+}
 
 void DetectorOptions::check() const {
   for (const auto& p : table()) {
@@ -159,13 +197,16 @@ void DetectorOptions::check() const {
       throw Error(ErrorCode::InvalidOptions, "joints",
                   "along each finger the DIP must come before the PIP and the PIP before the MCP");
   if (joints.thumb_ip_fw >= joints.thumb_mcp_fw)
-    throw Error(ErrorCode::InvalidOptions, "joints.thumb_ip_fw", "must be less than joints.thumb_mcp_fw");
+    throw Error(ErrorCode::InvalidOptions, "joints.thumb_ip_fw",
+                "must be less than joints.thumb_mcp_fw");
 }
 
 std::string DetectorOptions::toYaml() const {
-  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  cv::FileStorage fs(
+      ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   fs.writeComment("FingerJoint detector options. Keys are <stage>.<parameter>; see the README.");
-  fs << "fingerjoint_detector_options" << "{";
+  fs << "fingerjoint_detector_options"
+     << "{";
   fs << "version" << 1;
   std::string group;
   for (const auto& p : table()) {

@@ -16,47 +16,50 @@
 namespace fj::core {
 
 struct SegmentationOptions {
-  int processing_width_px = 400;    // frames wider than ~1.5x this are decimated by an integer factor
-  double ratio_threshold = 1.25;    // paper's t: a channel changed when max(a,b)/min(a,b) > t
-  double ratio_offset = 6.0;        // grey levels added to a and b before the ratio (dark-table noise)
-  double min_change = 30.0;         // summed |a-b| of the changed channels that makes a pixel hand
-  double noise_factor = 6.0;        // min_change is raised to this many noise sigmas of the frame
+  int processing_width_px = 400;  // frames wider than ~1.5x this are decimated by an integer factor
+  double ratio_threshold = 1.25;  // paper's t: a channel changed when max(a,b)/min(a,b) > t
+  double ratio_offset = 6.0;  // grey levels added to a and b before the ratio (dark-table noise)
+  double min_change = 30.0;   // summed |a-b| of the changed channels that makes a pixel hand
+  double noise_factor = 6.0;  // min_change is raised to this many noise sigmas of the frame
   double chroma_threshold = 0.055;  // change of chromaticity (r,g,b)/sum that also marks a pixel
                                     // as hand: catches nails and pale skin on a white table that
                                     // differ in colour but hardly in intensity (shadows do not)
-  double core_ratio_threshold = 1.6;  // a channel ratio beyond this marks certain hand: the seed of the
-                                      // boundary refinement (shadows and pale nails stay below it)
-  bool refine_boundary = true;      // place the boundary on the strongest edge between the certain
-                                    // hand and the certain table (watershed): removes soft cast
-                                    // shadows and keeps pale nails on a light table
-  int fill_median_ksize = 5;        // median filter filling dark gaps near the hand (odd, proc px)
-  double fill_dark_level = 70.0;    // grey level below which a pixel near the hand counts as dark
+  double core_ratio_threshold =
+      1.6;                        // a channel ratio beyond this marks certain hand: the seed of the
+                                  // boundary refinement (shadows and pale nails stay below it)
+  bool refine_boundary = true;    // place the boundary on the strongest edge between the certain
+                                  // hand and the certain table (watershed): removes soft cast
+                                  // shadows and keeps pale nails on a light table
+  int fill_median_ksize = 5;      // median filter filling dark gaps near the hand (odd, proc px)
+  double fill_dark_level = 70.0;  // grey level below which a pixel near the hand counts as dark
   double min_hand_area_fraction = 0.02;  // smallest hand area, fraction of the image area
-  double border_fraction = 0.04;    // width of the border band used to estimate the table
+  double border_fraction = 0.04;         // width of the border band used to estimate the table
 };
 
 struct HandFrameOptions {
   double wrist_width_ratio = 0.85;  // a narrowing below this fraction of the palm width is a wrist
   double border_contact_fraction = 0.15;  // contact with the image edge longer than this fraction
                                           // of the palm width marks the forearm side
-  bool palm_faces_camera = false;   // palm up instead of the platform's dorsal view: flips handedness
+  bool palm_faces_camera =
+      false;  // palm up instead of the platform's dorsal view: flips handedness
 };
 
 struct TipsGapsOptions {
-  double contour_smoothing_px = 1.5;   // Gaussian sigma along the contour, proc px
-  double min_tip_prominence = 0.04;    // fraction of the palm radius a tip must rise above its gaps
-  double min_tip_distance = 1.05;      // fraction of the palm radius a tip lies beyond the palm centre
-  double touching_gap_depth = 0.9;     // gaps shallower than this many FW (from the tip chord) are
-                                       // treated as touching fingers and extended along the valley
-  double valley_max_length = 2.5;      // how far a gap may be extended, FW
+  double contour_smoothing_px = 1.5;  // Gaussian sigma along the contour, proc px
+  double min_tip_prominence = 0.04;   // fraction of the palm radius a tip must rise above its gaps
+  double min_tip_distance = 1.05;   // fraction of the palm radius a tip lies beyond the palm centre
+  double touching_gap_depth = 0.9;  // gaps shallower than this many FW (from the tip chord) are
+                                    // treated as touching fingers and extended along the valley
+  double valley_max_length = 2.5;   // how far a gap may be extended, FW
 };
 
-// Joint placement along each finger vector. Each finger's length L runs from its tip to the level of
-// its gaps to the neighbouring long fingers. Anatomical basis: phalanx lengths from Buryanov A.,
-// Kotiuk V., "Proportions of hand segments", Int. J. Morphol. 28(3):755-758, 2010 (distal : middle :
-// proximal for II-V = 15.8:22.4:39.8, 17.4:26.3:44.6, 17.3:25.7:41.4, 16.0:18.1:32.7 mm), with the
-// interdigital web lying over the proximal phalanx. The defaults were measured on the person-made
-// 11k labels (../shared/data) as ratios of each finger's own length, not fitted per image.
+// Joint placement along each finger vector. Each finger's length L runs from its tip to the level
+// of its gaps to the neighbouring long fingers. Anatomical basis: phalanx lengths from Buryanov A.,
+// Kotiuk V., "Proportions of hand segments", Int. J. Morphol. 28(3):755-758, 2010 (distal : middle
+// : proximal for II-V = 15.8:22.4:39.8, 17.4:26.3:44.6, 17.3:25.7:41.4, 16.0:18.1:32.7 mm), with
+// the interdigital web lying over the proximal phalanx. The defaults were measured on the
+// person-made 11k labels (../shared/data) as ratios of each finger's own length, not fitted per
+// image.
 struct JointOptions {
   std::array<double, 4> pip_ratio = {0.66, 0.63, 0.66, 0.72};  // tip->PIP / L, index..little
   std::array<double, 4> dip_ratio = {0.33, 0.30, 0.32, 0.36};  // tip->DIP / L, index..little
@@ -75,8 +78,8 @@ struct VerificationOptions {
   std::array<double, 2> ring_to_middle = {0.70, 1.15};
   std::array<double, 2> finger_width_ratio = {0.55, 1.8};  // each finger width / median width
   std::array<double, 2> middle_length_fw = {2.2, 7.0};     // middle finger length L in FW
-  std::array<double, 2> tip_distance_r = {1.2, 6.0};   // tip to palm centre, in palm radii
-  std::array<double, 2> mcp_distance_r = {0.2, 3.0};   // MCP to palm centre, in palm radii
+  std::array<double, 2> tip_distance_r = {1.2, 6.0};       // tip to palm centre, in palm radii
+  std::array<double, 2> mcp_distance_r = {0.2, 3.0};       // MCP to palm centre, in palm radii
 };
 
 struct DetectorOptions {

@@ -4,16 +4,26 @@ namespace fj::core {
 
 std::string_view toString(ErrorCode code) {
   switch (code) {
-    case ErrorCode::FileNotFound: return "file_not_found";
-    case ErrorCode::FileEmpty: return "file_empty";
-    case ErrorCode::FileTruncated: return "file_truncated";
-    case ErrorCode::FileUnreadable: return "file_unreadable";
-    case ErrorCode::ImageUnsupported: return "image_unsupported";
-    case ErrorCode::SizeMismatch: return "size_mismatch";
-    case ErrorCode::InvalidOptions: return "invalid_options";
-    case ErrorCode::InvalidLabels: return "invalid_labels";
-    case ErrorCode::InvalidCalibration: return "invalid_calibration";
-    case ErrorCode::WriteFailed: return "write_failed";
+    case ErrorCode::FileNotFound:
+      return "file_not_found";
+    case ErrorCode::FileEmpty:
+      return "file_empty";
+    case ErrorCode::FileTruncated:
+      return "file_truncated";
+    case ErrorCode::FileUnreadable:
+      return "file_unreadable";
+    case ErrorCode::ImageUnsupported:
+      return "image_unsupported";
+    case ErrorCode::SizeMismatch:
+      return "size_mismatch";
+    case ErrorCode::InvalidOptions:
+      return "invalid_options";
+    case ErrorCode::InvalidLabels:
+      return "invalid_labels";
+    case ErrorCode::InvalidCalibration:
+      return "invalid_calibration";
+    case ErrorCode::WriteFailed:
+      return "write_failed";
   }
   return "unknown";
 }

@@ -9,16 +9,16 @@
 namespace fj::core {
 
 enum class ErrorCode {
-  FileNotFound,       // the path does not exist
-  FileEmpty,          // the file has zero bytes
-  FileTruncated,      // the file ends before its format says it should
-  FileUnreadable,     // the file exists but cannot be read or decoded
-  ImageUnsupported,   // pixel format, depth or size the detector cannot work with
-  SizeMismatch,       // two images that must match (frame and background) do not
-  InvalidOptions,     // a parameter is out of range or an options file is malformed
-  InvalidLabels,      // a labels (COCO) file violates the format
-  InvalidCalibration, // a calibration file is inconsistent
-  WriteFailed         // an output file could not be written
+  FileNotFound,        // the path does not exist
+  FileEmpty,           // the file has zero bytes
+  FileTruncated,       // the file ends before its format says it should
+  FileUnreadable,      // the file exists but cannot be read or decoded
+  ImageUnsupported,    // pixel format, depth or size the detector cannot work with
+  SizeMismatch,        // two images that must match (frame and background) do not
+  InvalidOptions,      // a parameter is out of range or an options file is malformed
+  InvalidLabels,       // a labels (COCO) file violates the format
+  InvalidCalibration,  // a calibration file is inconsistent
+  WriteFailed          // an output file could not be written
 };
 
 std::string_view toString(ErrorCode code);

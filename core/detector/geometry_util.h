@@ -6,10 +6,16 @@
 
 namespace fj::core {
 
-inline float dot(cv::Point2f a, cv::Point2f b) { return a.x * b.x + a.y * b.y; }
-inline float cross(cv::Point2f a, cv::Point2f b) { return a.x * b.y - a.y * b.x; }
+inline float dot(cv::Point2f a, cv::Point2f b) {
+  return a.x * b.x + a.y * b.y;
+}
+inline float cross(cv::Point2f a, cv::Point2f b) {
+  return a.x * b.y - a.y * b.x;
+}
 // `a` turned by +90 degrees in image coordinates.
-inline cv::Point2f perp(cv::Point2f a) { return {-a.y, a.x}; }
+inline cv::Point2f perp(cv::Point2f a) {
+  return {-a.y, a.x};
+}
 inline cv::Point2f normalized(cv::Point2f a) {
   const float n = std::sqrt(a.x * a.x + a.y * a.y);
   return n > 0.f ? a * (1.f / n) : cv::Point2f(0.f, 0.f);
@@ -22,7 +28,8 @@ inline float sampleBilinear(const cv::Mat& img, cv::Point2f p) {
   const float fx = p.x - static_cast<float>(x0), fy = p.y - static_cast<float>(y0);
   const float* r0 = img.ptr<float>(y0);
   const float* r1 = img.ptr<float>(y0 + 1);
-  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+         fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
 // True when the nearest pixel of `p` is set in the CV_8U mask.

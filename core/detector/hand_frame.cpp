@@ -136,12 +136,13 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
   for (int i = 0; i < bins; ++i) {
     double s = 0.0;
     int cnt = 0;
-    for (int j = std::max(0, i - half); j <= std::min(bins - 1, i + half); ++j) s += width[j], ++cnt;
+    for (int j = std::max(0, i - half); j <= std::min(bins - 1, i + half); ++j)
+      s += width[j], ++cnt;
     smooth[i] = s / cnt;
   }
   const int palm_from = static_cast<int>(0.35 * bins);
-  const int palm_bin = static_cast<int>(
-      std::max_element(smooth.begin() + palm_from, smooth.end()) - smooth.begin());
+  const int palm_bin =
+      static_cast<int>(std::max_element(smooth.begin() + palm_from, smooth.end()) - smooth.begin());
   const double palm_width = smooth[palm_bin];
   double wrist_u = umin - 1.0;
   if (f.forearm_at_border && palm_bin > 2) {
@@ -163,7 +164,8 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
     for (int y = box.y; y < box.y + box.height; ++y) {
       auto* row = f.hand_mask.ptr<unsigned char>(y);
       for (int x = box.x; x < box.x + box.width; ++x)
-        if (row[x] && dot(cv::Point2f(static_cast<float>(x), static_cast<float>(y)) - c0, e1) < wrist_u)
+        if (row[x] &&
+            dot(cv::Point2f(static_cast<float>(x), static_cast<float>(y)) - c0, e1) < wrist_u)
           row[x] = 0;
     }
     // Ends of the wrist line: extreme hand pixels on it.

@@ -22,10 +22,10 @@ struct HandFrame {
   cv::Point2f wrist_a, wrist_b;          // ends of the wrist line across the hand, proc px
   bool forearm_at_border = false;        // the object enters from the image edge
   bool hand_touches_border = false;      // the hand itself (not the forearm) leaves the image
-  cv::Point2f palm_centre;   // centre of the largest circle inside the hand, proc px
-  double palm_radius = 0.0;  // its radius, proc px
-  cv::Mat hand_mask;         // CV_8U 0/255, the segmented object without the forearm
-  cv::Mat distance;          // CV_32F distance to the nearest non-hand pixel (hand_mask), proc px
+  cv::Point2f palm_centre;               // centre of the largest circle inside the hand, proc px
+  double palm_radius = 0.0;              // its radius, proc px
+  cv::Mat hand_mask;                     // CV_8U 0/255, the segmented object without the forearm
+  cv::Mat distance;  // CV_32F distance to the nearest non-hand pixel (hand_mask), proc px
   std::vector<unsigned char> excluded;  // per contour point: 1 on the image edge or forearm side
 };
 

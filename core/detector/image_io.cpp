@@ -20,7 +20,8 @@ bool startsWith(const std::string& data, std::string_view magic) {
 bool jpegComplete(const std::string& data) {
   const std::size_t from = data.size() > 4096 ? data.size() - 4096 : 0;
   for (std::size_t i = data.size(); i-- > from + 1;)
-    if (static_cast<unsigned char>(data[i - 1]) == 0xFF && static_cast<unsigned char>(data[i]) == 0xD9)
+    if (static_cast<unsigned char>(data[i - 1]) == 0xFF &&
+        static_cast<unsigned char>(data[i]) == 0xD9)
       return true;
   return false;
 }
@@ -33,12 +34,18 @@ bool pngComplete(const std::string& data) {
 
 std::string depthName(int depth) {
   switch (depth) {
-    case CV_8S: return "8-bit signed";
-    case CV_16S: return "16-bit signed";
-    case CV_32S: return "32-bit integer";
-    case CV_32F: return "32-bit float";
-    case CV_64F: return "64-bit float";
-    default: return "unknown depth";
+    case CV_8S:
+      return "8-bit signed";
+    case CV_16S:
+      return "16-bit signed";
+    case CV_32S:
+      return "32-bit integer";
+    case CV_32F:
+      return "32-bit float";
+    case CV_64F:
+      return "64-bit float";
+    default:
+      return "unknown depth";
   }
 }
 
@@ -64,7 +71,8 @@ cv::Mat toBgr8(const cv::Mat& image, const std::string& subject) {
   else
     eight = image;
   switch (eight.channels()) {
-    case 3: return eight;
+    case 3:
+      return eight;
     case 1: {
       cv::Mat out;
       cv::cvtColor(eight, out, cv::COLOR_GRAY2BGR);
@@ -88,13 +96,13 @@ cv::Mat loadImage(const std::filesystem::path& path) {
   if (data.empty()) throw Error(ErrorCode::FileEmpty, name, "file is empty");
   if (startsWith(data, "\xFF\xD8\xFF")) {
     if (!jpegComplete(data))
-      throw Error(ErrorCode::FileTruncated, name, "JPEG file is truncated (no end-of-image marker)");
+      throw Error(ErrorCode::FileTruncated, name,
+                  "JPEG file is truncated (no end-of-image marker)");
   } else if (startsWith(data, "\x89PNG\r\n\x1a\n")) {
     if (!pngComplete(data))
       throw Error(ErrorCode::FileTruncated, name, "PNG file is truncated (no IEND chunk)");
   }
-  const cv::Mat buffer(1, static_cast<int>(data.size()), CV_8U,
-                       const_cast<char*>(data.data()));
+  const cv::Mat buffer(1, static_cast<int>(data.size()), CV_8U, const_cast<char*>(data.data()));
   cv::Mat decoded;
   try {
     decoded = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
@@ -102,13 +110,15 @@ cv::Mat loadImage(const std::filesystem::path& path) {
     decoded.release();
   }
   if (decoded.empty())
-    throw Error(ErrorCode::FileUnreadable, name, "not a readable image (unknown format or corrupt data)");
+    throw Error(ErrorCode::FileUnreadable, name,
+                "not a readable image (unknown format or corrupt data)");
   return toBgr8(decoded, name);
 }
 
 void saveImage(const std::filesystem::path& path, const cv::Mat& image) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext != ".png" && ext != ".jpg" && ext != ".jpeg")
     throw Error(ErrorCode::WriteFailed, path.string(), "only .png and .jpg outputs are supported");
   std::vector<uchar> bytes;
@@ -116,10 +126,12 @@ void saveImage(const std::filesystem::path& path, const cv::Mat& image) {
   try {
     ok = cv::imencode(ext, image, bytes);
   } catch (const cv::Exception& e) {
-    throw Error(ErrorCode::WriteFailed, path.string(), std::string("cannot encode image: ") + e.what());
+    throw Error(ErrorCode::WriteFailed, path.string(),
+                std::string("cannot encode image: ") + e.what());
   }
   if (!ok) throw Error(ErrorCode::WriteFailed, path.string(), "cannot encode image");
-  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  writeFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace fj::core

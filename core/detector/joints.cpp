@@ -47,12 +47,13 @@ struct Axis {
 };
 
 // Centre line from the midpoints of cross-sections matched at the same level on both edges.
-Axis centreLine(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, cv::Point2f tip,
-                cv::Point2f dir0, float from, float to, float step) {
+Axis centreLine(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b,
+                cv::Point2f tip, cv::Point2f dir0, float from, float to, float step) {
   std::vector<cv::Point2f> mids;
   for (float h = from; h <= to; h += step) {
     cv::Point2f pa, pb;
-    if (pointAtLevel(a, tip, dir0, h, pa) && pointAtLevel(b, tip, dir0, h, pb)) mids.push_back(0.5f * (pa + pb));
+    if (pointAtLevel(a, tip, dir0, h, pa) && pointAtLevel(b, tip, dir0, h, pb))
+      mids.push_back(0.5f * (pa + pb));
   }
   Axis ax{tip, dir0, static_cast<int>(mids.size())};
   if (mids.size() < 2) return ax;
@@ -96,13 +97,16 @@ float widthAt(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>&
   return std::abs(dot(pb - pa, perp(dir)));
 }
 
-Keypoint kp(cv::Point2f p, float c) { return {p, std::clamp(c, 0.f, 1.f), true}; }
+Keypoint kp(cv::Point2f p, float c) {
+  return {p, std::clamp(c, 0.f, 1.f), true};
+}
 
 }  // namespace
 
 JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const JointOptions& options) {
   JointsResult out;
-  const int s = tg.contour_reversed ? -1 : +1;  // contour step from a finger towards the little finger
+  const int s =
+      tg.contour_reversed ? -1 : +1;  // contour step from a finger towards the little finger
   const float fw0 = static_cast<float>(tg.finger_width);
   std::array<std::vector<cv::Point2f>, kFingerCount> thumb_side, little_side;
   std::array<float, kFingerCount> widths{};
@@ -112,26 +116,32 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const Joint
     const cv::Point2f tip0 = tg.tips[f];
     // Level of the finger's base: its gaps to the neighbouring long fingers.
     cv::Point2f base;
-    if (f == 1) base = tg.gaps[1];
-    else if (f == 4) base = tg.gaps[3];
-    else base = 0.5f * (tg.gaps[f - 1] + tg.gaps[f]);
+    if (f == 1)
+      base = tg.gaps[1];
+    else if (f == 4)
+      base = tg.gaps[3];
+    else
+      base = 0.5f * (tg.gaps[f - 1] + tg.gaps[f]);
     const cv::Point2f dir0 = normalized(base - tip0);
     const float len0 = dot(base - tip0, dir0);
 
     const auto* split_thumb = tg.gap_extended[f - 1] ? &tg.split[f - 1] : nullptr;
     const auto* split_little = (f < 4 && tg.gap_extended[f]) ? &tg.split[f] : nullptr;
     thumb_side[f] = sidePolyline(tg, tg.tip_at[f], -s, tg.gap_at[f - 1], split_thumb, 2.0 * len0);
-    little_side[f] = sidePolyline(tg, tg.tip_at[f], s, f < 4 ? tg.gap_at[f] : -1, split_little, 1.5 * len0);
+    little_side[f] =
+        sidePolyline(tg, tg.tip_at[f], s, f < 4 ? tg.gap_at[f] : -1, split_little, 1.5 * len0);
 
-    const Axis ax = centreLine(thumb_side[f], little_side[f], tip0, dir0, std::max(0.6f * fw0, 0.15f * len0),
-                               0.85f * len0, std::max(1.f, 0.05f * len0));
+    const Axis ax =
+        centreLine(thumb_side[f], little_side[f], tip0, dir0, std::max(0.6f * fw0, 0.15f * len0),
+                   0.85f * len0, std::max(1.f, 0.05f * len0));
     const int window = std::max(2, static_cast<int>(0.5f * fw0));
     const cv::Point2f tip = ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[f], ax, window) : tip0;
     const float L = std::max(1.f, dot(base - tip, ax.dir));
 
     FingerResult& fr = out.fingers[f];
-    const float conf = std::min(tg.tip_confidence[f], 0.5f * (tg.gap_confidence[std::max(0, f - 1)] +
-                                                              tg.gap_confidence[std::min(3, f)]));
+    const float conf = std::min(
+        tg.tip_confidence[f],
+        0.5f * (tg.gap_confidence[std::max(0, f - 1)] + tg.gap_confidence[std::min(3, f)]));
     const float shape = ax.sections >= 3 ? 1.f : 0.7f;
     fr.tip = kp(tip, tg.tip_confidence[f]);
     fr.dip = kp(tip + static_cast<float>(options.dip_ratio[li]) * L * ax.dir, conf * shape);
@@ -140,7 +150,8 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const Joint
     fr.base = tip + L * ax.dir;
     fr.direction = -ax.dir;
     fr.length_px = L;
-    widths[f] = widthAt(thumb_side[f], little_side[f], tip, ax.dir, static_cast<float>(options.pip_ratio[li]) * L);
+    widths[f] = widthAt(thumb_side[f], little_side[f], tip, ax.dir,
+                        static_cast<float>(options.pip_ratio[li]) * L);
     fr.width_px = widths[f];
   }
 
@@ -168,7 +179,9 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const Joint
     const auto outer_side = sidePolyline(tg, tg.tip_at[0], -s, -1, nullptr, 4.0 * fw);
     const cv::Point2f dir0 = normalized(frame.palm_centre - tip0);
     const Axis ax = centreLine(index_side, outer_side, tip0, dir0, 0.5f * fw, 1.6f * fw, 1.f);
-    const cv::Point2f tip = ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[0], ax, std::max(2, static_cast<int>(0.5f * fw))) : tip0;
+    const cv::Point2f tip =
+        ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[0], ax, std::max(2, static_cast<int>(0.5f * fw)))
+                         : tip0;
     std::vector<cv::Point2f> line{tip};
     cv::Point2f p = tip, d = ax.dir;
     const float total = static_cast<float>(options.thumb_mcp_fw) * fw * 1.05f;
@@ -184,7 +197,8 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const Joint
         cv::Point2f best_p = next;
         for (int j = -search; j <= search; ++j) {
           const cv::Point2f c = p + d + static_cast<float>(j) * 0.5f * q;
-          const float v = sampleBilinear(frame.distance, c) - 0.02f * std::abs(static_cast<float>(j));
+          const float v =
+              sampleBilinear(frame.distance, c) - 0.02f * std::abs(static_cast<float>(j));
           if (v > best) best = v, best_p = c;
         }
         next = best_p;
@@ -199,7 +213,8 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const Joint
       float acc = 0.f;
       for (std::size_t i = 1; i < line.size(); ++i) {
         const float seg = static_cast<float>(cv::norm(line[i] - line[i - 1]));
-        if (acc + seg >= a) return line[i - 1] + ((a - acc) / std::max(seg, 1e-6f)) * (line[i] - line[i - 1]);
+        if (acc + seg >= a)
+          return line[i - 1] + ((a - acc) / std::max(seg, 1e-6f)) * (line[i] - line[i - 1]);
         acc += seg;
       }
       return line.back();
@@ -212,7 +227,8 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const Joint
     fr.base = fr.mcp.pos;
     fr.direction = normalized(tip - fr.mcp.pos);
     fr.length_px = static_cast<float>(options.thumb_mcp_fw) * fw;
-    fr.width_px = widthAt(index_side, outer_side, tip, ax.dir, static_cast<float>(options.thumb_ip_fw) * fw);
+    fr.width_px =
+        widthAt(index_side, outer_side, tip, ax.dir, static_cast<float>(options.thumb_ip_fw) * fw);
     fr.centre_line = std::move(line);
   }
   return out;

@@ -17,9 +17,9 @@ struct JointsResult {
 };
 
 // Places tip, DIP, PIP and MCP on every finger. Long fingers: the finger vector runs from the tip
-// along the centre line of the finger's two edges (midpoints of matched cross-sections) to the level
-// of its gaps; joints lie at the JointOptions ratios of that length. Thumb: its centre line is
-// traced from the tip by maximising the distance to the hand edge across it (the improved thumb
+// along the centre line of the finger's two edges (midpoints of matched cross-sections) to the
+// level of its gaps; joints lie at the JointOptions ratios of that length. Thumb: its centre line
+// is traced from the tip by maximising the distance to the hand edge across it (the improved thumb
 // model of Iversen et al.), and IP and MCP lie at fixed multiples of the finger width along it.
 // `tg` must be valid.
 JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const JointOptions& options);

@@ -21,7 +21,8 @@ struct OverlayLayers {
 
 // Returns a BGR8 copy of `frame` (any format toBgr8 accepts) with the layers drawn. Line widths and
 // font sizes scale with the image so the overlay stays legible from 300 px to 4000 px.
-cv::Mat drawOverlay(const cv::Mat& frame, const DetectionResult& result, const OverlayLayers& layers = {});
+cv::Mat drawOverlay(const cv::Mat& frame, const DetectionResult& result,
+                    const OverlayLayers& layers = {});
 
 // Colours (BGR) used for each finger, shared with the GUI's palette: distinguishable for the common
 // colour-vision deficiencies (Okabe & Ito's palette).

@@ -23,7 +23,10 @@ cv::Mat decimate(const cv::Mat& bgr, int scale) {
 }
 
 RateOfChangeLut::RateOfChangeLut(const SegmentationOptions& o)
-    : t_(o.ratio_threshold), t_core_(o.core_ratio_threshold), offset_(o.ratio_offset), table_(256 * 256) {
+    : t_(o.ratio_threshold),
+      t_core_(o.core_ratio_threshold),
+      offset_(o.ratio_offset),
+      table_(256 * 256) {
   for (int a = 0; a < 256; ++a)
     for (int b = 0; b < 256; ++b) {
       const double hi = std::max(a, b) + offset_, lo = std::max(std::min(a, b) + offset_, 1e-9);
@@ -64,7 +67,8 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
     auto* m = r.raw_mask.ptr<unsigned char>(y);
     auto* core = r.core_mask.ptr<unsigned char>(y);
     for (int x = 0; x < w; ++x, a += 3, b += 3) {
-      const unsigned short c0 = t[a[0] * 256 + b[0]], c1 = t[a[1] * 256 + b[1]], c2 = t[a[2] * 256 + b[2]];
+      const unsigned short c0 = t[a[0] * 256 + b[0]], c1 = t[a[1] * 256 + b[1]],
+                           c2 = t[a[2] * 256 + b[2]];
       const int s = (c0 & 0xFF) + (c1 & 0xFF) + (c2 & 0xFF);
       out[x] = static_cast<unsigned char>(std::min(s, 255));
       bool fg = s >= threshold;
@@ -74,8 +78,8 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
         if (sa >= chroma_min_sum && sb >= chroma_min_sum) {
           const long long lim = chroma_k * sa * sb;
           for (int c = 0; c < 3 && !fg; ++c) {
-            const long long d = static_cast<long long>(a[c] + off) * sb -
-                                static_cast<long long>(b[c] + off) * sa;
+            const long long d =
+                static_cast<long long>(a[c] + off) * sb - static_cast<long long>(b[c] + off) * sa;
             fg = std::abs(d) * 1024 > lim;
           }
         }
@@ -126,8 +130,8 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
     // gradient from both seeds (watershed) puts the boundary on the strongest edge in that band:
     // skin to shadow is sharp, shadow to table soft, nail to table sharp.
     const int margin = 3;
-    const cv::Rect roi = (box + cv::Size(2 * margin, 2 * margin) - cv::Point(margin, margin)) &
-                         cv::Rect(0, 0, w, h);
+    const cv::Rect roi =
+        (box + cv::Size(2 * margin, 2 * margin) - cv::Point(margin, margin)) & cv::Rect(0, 0, w, h);
     cv::Mat comp_roi = cv::Mat::zeros(roi.size(), CV_8U);
     component.copyTo(comp_roi(box - roi.tl()));
     cv::Mat seed_hand, seed_table;

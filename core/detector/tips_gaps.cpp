@@ -21,7 +21,8 @@ std::vector<cv::Point2f> smoothContour(const std::vector<cv::Point>& c, double s
   const int r = std::max(1, static_cast<int>(std::ceil(2.5 * sigma)));
   std::vector<float> k(static_cast<std::size_t>(2 * r + 1));
   float ks = 0.f;
-  for (int j = -r; j <= r; ++j) ks += k[j + r] = static_cast<float>(std::exp(-0.5 * j * j / (sigma * sigma)));
+  for (int j = -r; j <= r; ++j)
+    ks += k[j + r] = static_cast<float>(std::exp(-0.5 * j * j / (sigma * sigma)));
   for (auto& v : k) v /= ks;
   for (int i = 0; i < n; ++i) {
     cv::Point2f s(0.f, 0.f);
@@ -48,13 +49,15 @@ std::vector<cv::Point2f> traceValley(const cv::Mat& grey, const cv::Mat& mask, c
     for (int j = -J; j <= J; ++j) {
       const cv::Point2f c = start + static_cast<float>(si + 1) * dir + static_cast<float>(j) * q;
       resp[si * width + j + J] =
-          sampleBilinear(grey, c) - 0.5f * (sampleBilinear(grey, c - half * q) + sampleBilinear(grey, c + half * q));
+          sampleBilinear(grey, c) -
+          0.5f * (sampleBilinear(grey, c - half * q) + sampleBilinear(grey, c + half * q));
     }
   // Polarity from the first finger width: a dark crease (shadow) or a light slit (table).
   double dark = 0.0, light = 0.0;
   for (int si = 0; si < std::min(steps, static_cast<int>(fw)); ++si) {
     float mn = 1e9f, mx = -1e9f;
-    for (int j = 0; j < width; ++j) mn = std::min(mn, resp[si * width + j]), mx = std::max(mx, resp[si * width + j]);
+    for (int j = 0; j < width; ++j)
+      mn = std::min(mn, resp[si * width + j]), mx = std::max(mx, resp[si * width + j]);
     dark += -mn, light += mx;
   }
   const float polarity = dark >= light ? -1.f : 1.f;
@@ -90,14 +93,16 @@ std::vector<cv::Point2f> traceValley(const cv::Mat& grey, const cv::Mat& mask, c
   std::vector<cv::Point2f> out{start};
   int weak = 0, end = 0;
   for (int si = 0; si < steps; ++si) {
-    const cv::Point2f c = start + static_cast<float>(si + 1) * dir + static_cast<float>(path[si] - J) * q;
+    const cv::Point2f c =
+        start + static_cast<float>(si + 1) * dir + static_cast<float>(path[si] - J) * q;
     if (!inMask(mask, c)) {
       end = si + 1;  // reached the table through the slit: that is the web
       break;
     }
     float v = 0.f;
     int cnt = 0;
-    for (int k = std::max(0, si - 1); k <= std::min(steps - 1, si + 1); ++k, ++cnt) v += resp[k * width + path[k]];
+    for (int k = std::max(0, si - 1); k <= std::min(steps - 1, si + 1); ++k, ++cnt)
+      v += resp[k * width + path[k]];
     v /= static_cast<float>(cnt);
     if (v < contrast) {
       if (++weak >= fade) break;
@@ -165,7 +170,8 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
   // between them can lie further out than the shorter tip).
   const cv::Point2f Q = P - static_cast<float>(1.5 * R) * frame.axis_main;
   std::vector<float> d(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) d[k] = r.excluded[k] ? -1e9f : static_cast<float>(cv::norm(r.contour[k] - Q));
+  for (int k = 0; k < n; ++k)
+    d[k] = r.excluded[k] ? -1e9f : static_cast<float>(cv::norm(r.contour[k] - Q));
 
   // Fingertip candidates: local maxima of the distance to the palm centre that stand out from the
   // gaps on both sides (topographic prominence) and are convex-hull-like protrusions away from the
@@ -174,7 +180,11 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
   const int win = std::max(2, static_cast<int>(0.22 * R));
   const int clear = std::max(3, static_cast<int>(0.5 * R));
   const float depth_probe = static_cast<float>(0.25 * R);
-  struct Cand { int k; float prom; float score; };
+  struct Cand {
+    int k;
+    float prom;
+    float score;
+  };
   std::vector<Cand> cands;
   for (int k = 1; k + 1 < n; ++k) {
     if (r.excluded[k] || cv::norm(r.contour[k] - P) < options.min_tip_distance * R) continue;
@@ -235,10 +245,12 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
     const float chord = static_cast<float>(cv::norm(r.contour[kb] - r.contour[ka]));
     // Between two touching neighbours both walks end in notches: the cap is then only as deep as
     // the notches, and the chord (a finger width) must do.
-    const float depth = notch_a || notch_b ? std::max(depth_a, depth_b) : std::min(depth_a, depth_b);
+    const float depth =
+        notch_a || notch_b ? std::max(depth_a, depth_b) : std::min(depth_a, depth_b);
     const float aspect = depth / std::max(chord, 1e-3f);
     const bool boxed_in = notch_a && notch_b;
-    if (chord < 0.15 * R || chord > 1.1 * R || (aspect < 0.22f && !(boxed_in && chord < 0.8 * R))) continue;
+    if (chord < 0.15 * R || chord > 1.1 * R || (aspect < 0.22f && !(boxed_in && chord < 0.8 * R)))
+      continue;
     cands.push_back({apex, prom, static_cast<float>(prom / R) + aspect});
   }
   for (const auto& c : cands) r.candidates.push_back(r.contour[c.k]);
@@ -247,7 +259,8 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
     return r;
   }
   if (cands.size() > static_cast<std::size_t>(kFingerCount)) {
-    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.score > b.score; });
+    std::sort(cands.begin(), cands.end(),
+              [](const Cand& a, const Cand& b) { return a.score > b.score; });
     cands.resize(kFingerCount);
   }
   std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.k < b.k; });
@@ -272,12 +285,15 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
   }
 
   // The thumb is the end tip set furthest apart from its neighbour (the widest angle at the palm
-  // centre) with the deepest gap: the thumb-index web reaches much nearer the palm than ring-little.
+  // centre) with the deepest gap: the thumb-index web reaches much nearer the palm than
+  // ring-little.
   auto angleAt = [&](int i, int j) {
-    const cv::Point2f a = normalized(r.contour[cands[i].k] - P), b = normalized(r.contour[cands[j].k] - P);
+    const cv::Point2f a = normalized(r.contour[cands[i].k] - P),
+                      b = normalized(r.contour[cands[j].k] - P);
     return std::acos(std::clamp(dot(a, b), -1.f, 1.f)) + 1e-3f;
   };
-  const double gap_first = cv::norm(r.contour[gk[0]] - P) + 1e-3, gap_last = cv::norm(r.contour[gk[3]] - P) + 1e-3;
+  const double gap_first = cv::norm(r.contour[gk[0]] - P) + 1e-3,
+               gap_last = cv::norm(r.contour[gk[3]] - P) + 1e-3;
   const double score = std::log(angleAt(0, 1) / angleAt(3, 4)) + std::log(gap_last / gap_first);
   r.thumb_confidence = 1.0 - std::exp(-2.0 * std::abs(score));
   const bool thumb_first = score > 0.0;
@@ -300,7 +316,8 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
   std::vector<double> widths;
   for (int f = 1; f < kFingerCount; ++f) {
     const cv::Point2f tip = r.tips[f];
-    const cv::Point2f base = f == 4 ? r.gaps[3] : (f == 1 ? r.gaps[1] : 0.5f * (r.gaps[f - 1] + r.gaps[f]));
+    const cv::Point2f base =
+        f == 4 ? r.gaps[3] : (f == 1 ? r.gaps[1] : 0.5f * (r.gaps[f - 1] + r.gaps[f]));
     const cv::Point2f dir = normalized(base - tip);
     const float len = static_cast<float>(cv::norm(base - tip));
     const cv::Point2f q = perp(dir);
@@ -314,18 +331,23 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
     r.reason = Reason::FingerWidthImplausible;
     return r;
   }
-  std::nth_element(widths.begin(), widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2), widths.end());
+  std::nth_element(widths.begin(), widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2),
+                   widths.end());
   r.finger_width = widths[widths.size() / 2];
 
   // Touching fingers leave only a shallow notch: extend such a gap along the line between them.
   if (options.touching_gap_depth > 0.0) {
     cv::Mat grey;
-    for (int g = 1; g < 4; ++g) {  // the thumb-index web is always open on a flat hand
+    for (int g = 1; g < 4; ++g) {    // the thumb-index web is always open on a flat hand
       const int ga = g, gb = g + 1;  // fingers on either side
-      const cv::Point2f ua = normalized(r.gaps[g] - r.tips[ga]), ub = normalized(r.gaps[g] - r.tips[gb]);
-      const double notch = std::min(cv::norm(r.gaps[g] - r.tips[ga]), cv::norm(r.gaps[g] - r.tips[gb]));
+      const cv::Point2f ua = normalized(r.gaps[g] - r.tips[ga]),
+                        ub = normalized(r.gaps[g] - r.tips[gb]);
+      const double notch =
+          std::min(cv::norm(r.gaps[g] - r.tips[ga]), cv::norm(r.gaps[g] - r.tips[gb]));
       const double chord_depth = gdepth[r.contour_reversed ? 3 - g : g];
-      if (chord_depth >= options.touching_gap_depth * r.finger_width && notch > 1.6 * r.finger_width) continue;
+      if (chord_depth >= options.touching_gap_depth * r.finger_width &&
+          notch > 1.6 * r.finger_width)
+        continue;
       if (grey.empty()) {
         cv::cvtColor(small_bgr, grey, cv::COLOR_BGR2GRAY);
         grey.convertTo(grey, CV_32F);
@@ -344,7 +366,8 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
   }
 
   // Handedness: which side of the middle finger's direction the thumb lies on.
-  r.hand = handednessFromThumb(P, normalized(r.tips[2] - P), r.tips[0], frame_options.palm_faces_camera);
+  r.hand =
+      handednessFromThumb(P, normalized(r.tips[2] - P), r.tips[0], frame_options.palm_faces_camera);
   r.valid = true;
   return r;
 }

@@ -17,17 +17,18 @@ namespace fj::core {
 struct TipsGaps {
   bool valid = false;
   std::optional<Reason> reason;
-  std::vector<cv::Point2f> contour;        // smoothed contour, proc px, starting on the forearm side
-  std::vector<unsigned char> excluded;     // per point of `contour`: image edge or forearm
-  std::vector<cv::Point2f> candidates;     // every fingertip candidate found, proc px
+  std::vector<cv::Point2f> contour;     // smoothed contour, proc px, starting on the forearm side
+  std::vector<unsigned char> excluded;  // per point of `contour`: image edge or forearm
+  std::vector<cv::Point2f> candidates;  // every fingertip candidate found, proc px
   std::array<int, kFingerCount> tip_at{};  // index into `contour`, thumb..little
   std::array<cv::Point2f, kFingerCount> tips;
   std::array<float, kFingerCount> tip_confidence{};
-  std::array<int, kGapCount> gap_at{};     // index into `contour` of the edge point of each gap
-  std::array<cv::Point2f, kGapCount> gaps; // thumb-index, index-middle, middle-ring, ring-little
+  std::array<int, kGapCount> gap_at{};      // index into `contour` of the edge point of each gap
+  std::array<cv::Point2f, kGapCount> gaps;  // thumb-index, index-middle, middle-ring, ring-little
   std::array<float, kGapCount> gap_confidence{};
   std::array<bool, kGapCount> gap_extended{};  // fingers touch: the gap was traced along the valley
-  std::array<std::vector<cv::Point2f>, kGapCount> split;  // traced valley, from the notch to the gap
+  std::array<std::vector<cv::Point2f>, kGapCount>
+      split;                      // traced valley, from the notch to the gap
   double finger_width = 0.0;      // first estimate of the finger width, proc px
   double thumb_confidence = 0.0;  // how clearly one end tip is the thumb, [0, 1]
   Handedness hand = Handedness::Unknown;

@@ -27,11 +27,13 @@ constexpr std::array<std::pair<Reason, std::string_view>, 18> kReasonNames = {{
 }};
 
 constexpr std::array<std::string_view, kFingerCount> kFingerNames = {"thumb", "index", "middle",
-                                                                      "ring", "little"};
+                                                                     "ring", "little"};
 
 }  // namespace
 
-std::string_view toString(Finger f) { return kFingerNames[idx(f)]; }
+std::string_view toString(Finger f) {
+  return kFingerNames[idx(f)];
+}
 
 std::string_view toString(Gap g) {
   constexpr std::array<std::string_view, kGapCount> names = {"thumb_index", "index_middle",
@@ -41,19 +43,26 @@ std::string_view toString(Gap g) {
 
 std::string_view toString(Status s) {
   switch (s) {
-    case Status::Detected: return "detected";
-    case Status::Rejected: return "rejected";
-    case Status::NoHand: return "no_hand";
-    case Status::Error: return "error";
+    case Status::Detected:
+      return "detected";
+    case Status::Rejected:
+      return "rejected";
+    case Status::NoHand:
+      return "no_hand";
+    case Status::Error:
+      return "error";
   }
   return "error";
 }
 
 std::string_view toString(Handedness h) {
   switch (h) {
-    case Handedness::Left: return "left";
-    case Handedness::Right: return "right";
-    case Handedness::Unknown: return "unknown";
+    case Handedness::Left:
+      return "left";
+    case Handedness::Right:
+      return "right";
+    case Handedness::Unknown:
+      return "unknown";
   }
   return "unknown";
 }

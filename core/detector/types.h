@@ -30,24 +30,24 @@ enum class Status {
 
 // Machine-readable reasons. The UI translates them; the CLI writes their snake_case names.
 enum class Reason {
-  NoForeground,           // nothing differs from the table
-  HandTooSmall,           // the largest object is smaller than the minimum hand area
-  HandTouchesBorder,      // the hand (not the forearm) leaves the image: partly outside the view
-  WristNotFound,          // no forearm side could be decided
-  TooFewFingertips,       // fewer than five fingertips: fingers closed, bent or outside
-  ThumbNotFound,          // five tips but no plausible thumb among the end tips
-  GapNotFound,            // a gap between two neighbouring tips could not be located
-  JointOutsideHand,       // a joint lies outside the segmented hand area
+  NoForeground,              // nothing differs from the table
+  HandTooSmall,              // the largest object is smaller than the minimum hand area
+  HandTouchesBorder,         // the hand (not the forearm) leaves the image: partly outside the view
+  WristNotFound,             // no forearm side could be decided
+  TooFewFingertips,          // fewer than five fingertips: fingers closed, bent or outside
+  ThumbNotFound,             // five tips but no plausible thumb among the end tips
+  GapNotFound,               // a gap between two neighbouring tips could not be located
+  JointOutsideHand,          // a joint lies outside the segmented hand area
   JointDistanceImplausible,  // a joint is implausibly near to or far from the hand centre
-  FingersCross,           // two finger vectors intersect
-  McpsOverlap,            // two MCP joints are closer than a fraction of the finger width
+  FingersCross,              // two finger vectors intersect
+  McpsOverlap,               // two MCP joints are closer than a fraction of the finger width
   FingerLengthImplausible,   // finger length proportions outside the anatomical range
   FingerWidthImplausible,    // widths of the fingers disagree or are implausible for the hand
   FingerSpreadImplausible,   // finger directions fan out wider or cross more than a hand can
-  WrongHand,              // the caller expected the other hand
-  BackgroundSizeMismatch, // the background frame has another size than the image
-  ImageUnreadable,        // the file is missing, empty, truncated or not an image
-  ImageUnsupported        // the pixel format or size cannot be processed
+  WrongHand,                 // the caller expected the other hand
+  BackgroundSizeMismatch,    // the background frame has another size than the image
+  ImageUnreadable,           // the file is missing, empty, truncated or not an image
+  ImageUnsupported           // the pixel format or size cannot be processed
 };
 
 std::string_view toString(Finger f);
@@ -59,7 +59,11 @@ std::optional<Reason> reasonFromString(std::string_view s);
 std::optional<Finger> fingerFromString(std::string_view s);
 
 // Index into arrays of five fingers / four gaps.
-constexpr int idx(Finger f) { return static_cast<int>(f); }
-constexpr int idx(Gap g) { return static_cast<int>(g); }
+constexpr int idx(Finger f) {
+  return static_cast<int>(f);
+}
+constexpr int idx(Gap g) {
+  return static_cast<int>(g);
+}
 
 }  // namespace fj::core

@@ -15,7 +15,9 @@ bool segmentsIntersect(cv::Point2f a, cv::Point2f b, cv::Point2f c, cv::Point2f 
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
-bool within(double v, const std::array<double, 2>& range) { return v >= range[0] && v <= range[1]; }
+bool within(double v, const std::array<double, 2>& range) {
+  return v >= range[0] && v <= range[1];
+}
 
 }  // namespace
 
@@ -33,7 +35,8 @@ std::vector<Reason> verifyHand(const JointsResult& joints, const HandFrame& fram
   const double tolerance = options.joint_outside_tolerance_fw * fw;
   for (const auto& f : fingers)
     for (const Keypoint* k : {&f.tip, &f.dip, &f.pip, &f.mcp})
-      if (k->valid && cv::pointPolygonTest(seg.contour, k->pos, true) < -tolerance) add(Reason::JointOutsideHand);
+      if (k->valid && cv::pointPolygonTest(seg.contour, k->pos, true) < -tolerance)
+        add(Reason::JointOutsideHand);
 
   // Distances to the palm centre.
   for (const auto& f : fingers) {
@@ -48,11 +51,13 @@ std::vector<Reason> verifyHand(const JointsResult& joints, const HandFrame& fram
     const auto& a = fingers[f];
     const auto& b = fingers[f + 1];
     if (segmentsIntersect(a.tip.pos, a.mcp.pos, b.tip.pos, b.mcp.pos)) add(Reason::FingersCross);
-    if (f >= 1 && cv::norm(a.mcp.pos - b.mcp.pos) < options.min_mcp_separation_fw * fw) add(Reason::McpsOverlap);
+    if (f >= 1 && cv::norm(a.mcp.pos - b.mcp.pos) < options.min_mcp_separation_fw * fw)
+      add(Reason::McpsOverlap);
   }
   for (int f = 1; f + 1 < kFingerCount; ++f) {
     const double c = std::clamp(dot(fingers[f].direction, fingers[f + 1].direction), -1.f, 1.f);
-    if (std::acos(c) * 180.0 / CV_PI > options.max_finger_spread_deg) add(Reason::FingerSpreadImplausible);
+    if (std::acos(c) * 180.0 / CV_PI > options.max_finger_spread_deg)
+      add(Reason::FingerSpreadImplausible);
   }
 
   // Finger length proportions against the middle finger, and the middle finger against its width.
