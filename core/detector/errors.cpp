@@ -30,7 +30,11 @@ std::string_view toString(ErrorCode code) {
 
 namespace {
 std::string compose(const std::string& subject, const std::string& message) {
-  return subject.empty() ? message : subject + ": " + message;
+  if (subject.empty()) return message;
+  std::string out;
+  out.reserve(subject.size() + 2 + message.size());
+  out.append(subject).append(": ").append(message);
+  return out;
 }
 }  // namespace
 
