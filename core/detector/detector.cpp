@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "detector/errors.h"
 #include "detector/image_io.h"
 #include "detector/joints.h"
@@ -160,7 +162,13 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
 
   // Stage 3: tips and gaps.
   const auto t3 = Clock::now();
-  t.tips_gaps = findTipsAndGaps(t.small, seg, hf, options_.tips_gaps, options_.hand_frame);
+  {
+    cv::Mat g8;
+    cv::cvtColor(t.small, g8, cv::COLOR_BGR2GRAY);
+    g8.convertTo(t.grey, CV_32F);
+    cv::GaussianBlur(t.grey, t.grey, cv::Size(0, 0), 0.8);
+  }
+  t.tips_gaps = findTipsAndGaps(t.grey, seg, hf, options_.tips_gaps, options_.hand_frame);
   res.timing.tips_gaps_ms = msSince(t3);
   const TipsGaps& tg = t.tips_gaps;
   for (const auto& c : tg.candidates) res.tip_candidates.push_back(toImagePx(c, scale));
@@ -173,7 +181,7 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
 
   // Stage 4: joints.
   const auto t4 = Clock::now();
-  const JointsResult joints = placeJoints(tg, hf, options_.joints);
+  const JointsResult joints = placeJoints(tg, hf, t.grey, options_.joints);
   res.timing.joints_ms = msSince(t4);
   res.finger_width_px = joints.finger_width * static_cast<float>(scale);
   for (int f = 0; f < kFingerCount; ++f) {
@@ -199,7 +207,8 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
     res.verified = true;
     res.timing.verification_ms = msSince(t5);
   }
-  return finish(reasons.empty() ? Status::Detected : Status::Rejected, std::move(reasons));
+  const Status status = reasons.empty() ? Status::Detected : Status::Rejected;
+  return finish(status, std::move(reasons));
 }
 
 const Keypoint& FingerResult::joint(JointKind k) const {

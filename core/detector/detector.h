@@ -15,6 +15,7 @@ namespace fj::core {
 // Intermediate products of one detection, for tests, overlays and debugging (processing px).
 struct DetectionTrace {
   cv::Mat small;  // the decimated frame
+  cv::Mat grey;   // its grey levels, CV_32F, lightly smoothed (valleys and creases are found in it)
   TableModel table;
   SegmentationResult segmentation;
   HandFrame frame;

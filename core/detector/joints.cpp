@@ -101,74 +101,141 @@ Keypoint kp(cv::Point2f p, float c) {
   return {p, std::clamp(c, 0.f, 1.f), true};
 }
 
+// Mean grey level across the middle of the finger at distance s from the tip along `dir`.
+float acrossMean(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float s, float half_width) {
+  const cv::Point2f q = perp(dir), c = tip + s * dir;
+  float sum = 0.f;
+  int n = 0;
+  for (float t = -half_width; t <= half_width; t += 1.f, ++n)
+    sum += sampleBilinear(grey, c + t * q);
+  return n ? sum / static_cast<float>(n) : 0.f;
+}
+
+// The PIP's dorsal skin creases: the darkest line across the finger near the expected distance.
+// Returns the refined tip-to-PIP distance, or `prior` when no crease stands out.
+float creaseRefine(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float prior, float fw,
+                   float search) {
+  if (search <= 0.f || grey.empty()) return prior;
+  const float delta = std::max(1.5f, 0.12f * fw);
+  const float lo = std::max(0.5f * prior, prior - search), hi = prior + search;
+  const float step = 0.5f;
+  const int n = static_cast<int>((hi - lo) / step) + 1;
+  std::vector<float> c(static_cast<std::size_t>(n));
+  const float hw = std::max(1.f, 0.3f * fw);
+  for (int i = 0; i < n; ++i) {
+    const float s = lo + step * static_cast<float>(i);
+    c[i] = acrossMean(grey, tip, dir, s, hw) - 0.5f * (acrossMean(grey, tip, dir, s - delta, hw) +
+                                                       acrossMean(grey, tip, dir, s + delta, hw));
+  }
+  // A knuckle has a band of creases: smooth over about a tenth of a finger width.
+  const int r = std::max(1, static_cast<int>(0.1f * fw / step));
+  float best = 1e9f, best_s = prior, best_c = 0.f;
+  for (int i = 0; i < n; ++i) {
+    float v = 0.f;
+    int m = 0;
+    for (int j = std::max(0, i - r); j <= std::min(n - 1, i + r); ++j, ++m) v += c[j];
+    v /= static_cast<float>(m);
+    const float s = lo + step * static_cast<float>(i);
+    const float score = v + 4.f * std::abs(s - prior) / fw;  // grey levels per FW of displacement
+    if (score < best) best = score, best_s = s, best_c = v;
+  }
+  return best_c < -2.f ? best_s : prior;
+}
+
+bool gapOpen(const TipsGaps& tg, int g) {
+  return !tg.gap_extended[g];
+}
+
 }  // namespace
 
-JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const JointOptions& options) {
+JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::Mat& grey,
+                         const JointOptions& options) {
   JointsResult out;
   const int s =
       tg.contour_reversed ? -1 : +1;  // contour step from a finger towards the little finger
   const float fw0 = static_cast<float>(tg.finger_width);
   std::array<std::vector<cv::Point2f>, kFingerCount> thumb_side, little_side;
-  std::array<float, kFingerCount> widths{};
+  std::array<Axis, kFingerCount> axes{};
+  std::array<cv::Point2f, kFingerCount> tips{}, bases{};
+  std::array<float, kFingerCount> lengths{}, widths{};
+  std::array<bool, kFingerCount> open{};
 
+  // Long fingers: centre line and tip.
   for (int f = 1; f < kFingerCount; ++f) {
-    const int li = f - 1;  // index into the per-long-finger option arrays
     const cv::Point2f tip0 = tg.tips[f];
     // Level of the finger's base: its gaps to the neighbouring long fingers.
     cv::Point2f base;
     if (f == 1)
-      base = tg.gaps[1];
+      base = tg.gaps[1], open[f] = gapOpen(tg, 1);
     else if (f == 4)
-      base = tg.gaps[3];
+      base = tg.gaps[3], open[f] = gapOpen(tg, 3);
     else
-      base = 0.5f * (tg.gaps[f - 1] + tg.gaps[f]);
+      base = 0.5f * (tg.gaps[f - 1] + tg.gaps[f]), open[f] = gapOpen(tg, f - 1) && gapOpen(tg, f);
     const cv::Point2f dir0 = normalized(base - tip0);
-    const float len0 = dot(base - tip0, dir0);
-
+    const float len0 = std::max(1.f, dot(base - tip0, dir0));
     const auto* split_thumb = tg.gap_extended[f - 1] ? &tg.split[f - 1] : nullptr;
     const auto* split_little = (f < 4 && tg.gap_extended[f]) ? &tg.split[f] : nullptr;
-    thumb_side[f] = sidePolyline(tg, tg.tip_at[f], -s, tg.gap_at[f - 1], split_thumb, 2.0 * len0);
+    const double reach = std::max<double>(2.0 * len0, 4.0 * fw0);
+    thumb_side[f] = sidePolyline(tg, tg.tip_at[f], -s, tg.gap_at[f - 1], split_thumb, reach);
     little_side[f] =
-        sidePolyline(tg, tg.tip_at[f], s, f < 4 ? tg.gap_at[f] : -1, split_little, 1.5 * len0);
-
-    const Axis ax =
-        centreLine(thumb_side[f], little_side[f], tip0, dir0, std::max(0.6f * fw0, 0.15f * len0),
-                   0.85f * len0, std::max(1.f, 0.05f * len0));
+        sidePolyline(tg, tg.tip_at[f], s, f < 4 ? tg.gap_at[f] : -1, split_little, reach);
+    axes[f] = centreLine(thumb_side[f], little_side[f], tip0, dir0, 0.3f * fw0, 3.0f * fw0,
+                         std::max(1.f, 0.1f * fw0));
     const int window = std::max(2, static_cast<int>(0.5f * fw0));
-    const cv::Point2f tip = ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[f], ax, window) : tip0;
-    const float L = std::max(1.f, dot(base - tip, ax.dir));
-
-    FingerResult& fr = out.fingers[f];
-    const float conf = std::min(
-        tg.tip_confidence[f],
-        0.5f * (tg.gap_confidence[std::max(0, f - 1)] + tg.gap_confidence[std::min(3, f)]));
-    const float shape = ax.sections >= 3 ? 1.f : 0.7f;
-    fr.tip = kp(tip, tg.tip_confidence[f]);
-    fr.dip = kp(tip + static_cast<float>(options.dip_ratio[li]) * L * ax.dir, conf * shape);
-    fr.pip = kp(tip + static_cast<float>(options.pip_ratio[li]) * L * ax.dir, conf * shape);
-    fr.mcp = kp(tip + static_cast<float>(options.mcp_ratio[li]) * L * ax.dir, 0.8f * conf * shape);
-    fr.base = tip + L * ax.dir;
-    fr.direction = -ax.dir;
-    fr.length_px = L;
-    widths[f] = widthAt(thumb_side[f], little_side[f], tip, ax.dir,
-                        static_cast<float>(options.pip_ratio[li]) * L);
-    fr.width_px = widths[f];
+    tips[f] = axes[f].sections >= 2 ? tipOnAxis(tg, tg.tip_at[f], axes[f], window) : tip0;
+    bases[f] = base;
+    lengths[f] = std::max(1.f, dot(base - tips[f], axes[f].dir));
   }
 
-  // Finger width: the middle finger across its PIP (the annotators' unit), else the median.
-  float fw = widths[2];
-  if (!(fw > 0.4f * fw0 && fw < 1.8f * fw0)) {
-    std::vector<float> ok;
-    for (int f = 1; f < kFingerCount; ++f)
-      if (widths[f] > 0.4f * fw0 && widths[f] < 1.8f * fw0) ok.push_back(widths[f]);
-    if (ok.empty()) {
-      fw = fw0;
-    } else {
-      std::sort(ok.begin(), ok.end());
-      fw = ok[ok.size() / 2];
+  // PIPs and the finger width, twice: the width is measured across the PIP, and the PIP's expected
+  // place is given in finger widths.
+  std::array<float, kFingerCount> pip_dist{};
+  float fw = fw0;
+  for (int iter = 0; iter < 2; ++iter) {
+    for (int f = 1; f < kFingerCount; ++f) {
+      const int li = f - 1;
+      float prior = static_cast<float>(options.pip_fw[li]) * fw;
+      if (open[f]) prior = 0.5f * (prior + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
+      pip_dist[f] = creaseRefine(grey, tips[f], axes[f].dir, prior, fw,
+                                 static_cast<float>(options.crease_search_fw) * fw);
+      widths[f] = widthAt(thumb_side[f], little_side[f], tips[f], axes[f].dir, pip_dist[f]);
     }
+    float next = widths[2];
+    if (!(next > 0.5f * fw && next < 1.6f * fw)) {
+      std::vector<float> ok;
+      for (int f = 1; f < kFingerCount; ++f)
+        if (widths[f] > 0.5f * fw && widths[f] < 1.6f * fw) ok.push_back(widths[f]);
+      if (ok.empty()) {
+        next = fw;
+      } else {
+        std::sort(ok.begin(), ok.end());
+        next = ok[ok.size() / 2];
+      }
+    }
+    fw = next;
   }
   out.finger_width = fw;
+
+  for (int f = 1; f < kFingerCount; ++f) {
+    const int li = f - 1;
+    const cv::Point2f d = axes[f].dir, tip = tips[f];
+    const float dp = pip_dist[f];
+    float dm = dp * (1.f + static_cast<float>(options.mcp_of_pip[li]));
+    if (open[f]) dm = 0.5f * (dm + lengths[f] + static_cast<float>(options.mcp_gap_fw) * fw);
+    FingerResult& fr = out.fingers[f];
+    const float gap_conf =
+        0.5f * (tg.gap_confidence[std::max(0, f - 1)] + tg.gap_confidence[std::min(3, f)]);
+    const float conf = std::min(tg.tip_confidence[f], 0.5f + 0.5f * gap_conf) *
+                       (axes[f].sections >= 3 ? 1.f : 0.7f);
+    fr.tip = kp(tip, tg.tip_confidence[f]);
+    fr.dip = kp(tip + static_cast<float>(options.dip_of_pip[li]) * dp * d, conf);
+    fr.pip = kp(tip + dp * d, conf);
+    fr.mcp = kp(tip + dm * d, 0.8f * conf);
+    fr.base = tip + lengths[f] * d;
+    fr.direction = -d;
+    fr.length_px = lengths[f];
+    fr.width_px = widths[f];
+  }
 
   // Thumb: follow its centre line from the tip by maximising the distance to the hand edge across
   // the line, starting along the midline of its two edges.

@@ -22,6 +22,7 @@ struct JointsResult {
 // is traced from the tip by maximising the distance to the hand edge across it (the improved thumb
 // model of Iversen et al.), and IP and MCP lie at fixed multiples of the finger width along it.
 // `tg` must be valid.
-JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const JointOptions& options);
+JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::Mat& grey,
+                         const JointOptions& options);
 
 }  // namespace fj::core

@@ -63,7 +63,7 @@ std::vector<cv::Point2f> traceValley(const cv::Mat& grey, const cv::Mat& mask, c
   const float polarity = dark >= light ? -1.f : 1.f;
   for (auto& v : resp) v *= polarity;
 
-  const float lambda = 1.0f;
+  const float lambda = 2.5f;
   std::vector<float> score(resp.begin(), resp.begin() + width);
   for (int j = 0; j < width; ++j) score[j] -= 0.3f * std::abs(j - J);  // start near the notch
   std::vector<int> back(static_cast<std::size_t>(steps * width), 0);
@@ -126,9 +126,8 @@ Handedness handednessFromThumb(cv::Point2f centre, cv::Point2f finger_direction,
   return right ? Handedness::Right : Handedness::Left;
 }
 
-TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg,
-                         const HandFrame& frame, const TipsGapsOptions& options,
-                         const HandFrameOptions& frame_options) {
+TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, const HandFrame& frame,
+                         const TipsGapsOptions& options, const HandFrameOptions& frame_options) {
   TipsGaps r;
   const int n = static_cast<int>(seg.contour.size());
   const std::vector<cv::Point2f> smooth = smoothContour(seg.contour, options.contour_smoothing_px);
@@ -165,93 +164,134 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
 
   const cv::Point2f P = frame.palm_centre;
   const double R = frame.palm_radius;
-  // Fingers radiate from the carpus, behind the palm centre: distances measured from there make a
-  // short finger pressed against a long one a local maximum too (from the palm centre the notch
-  // between them can lie further out than the shorter tip).
-  const cv::Point2f Q = P - static_cast<float>(1.5 * R) * frame.axis_main;
-  std::vector<float> d(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k)
-    d[k] = r.excluded[k] ? -1e9f : static_cast<float>(cv::norm(r.contour[k] - Q));
-
-  // Fingertip candidates: local maxima of the distance to the palm centre that stand out from the
-  // gaps on both sides (topographic prominence) and are convex-hull-like protrusions away from the
-  // image edge and the forearm.
-  // Scales from the palm radius: fingers are 0.35-0.7 palm radii wide on real hands.
-  const int win = std::max(2, static_cast<int>(0.22 * R));
-  const int clear = std::max(3, static_cast<int>(0.5 * R));
-  const float depth_probe = static_cast<float>(0.25 * R);
+  // Fingertip candidates: rounded ends. Along the contour the tangent turns by about half a turn
+  // around a fingertip cap (less when a neighbour touches it), over an arc of about pi/2 finger
+  // widths; elsewhere the outline of a flat hand turns slowly or the other way (gaps). Candidates
+  // are the local maxima of the convex turning over that arc, away from the forearm and the image
+  // edge, and clearly outside the palm. A short finger pressed against a long one is found the same
+  // way, which distances from any centre cannot do.
+  const int half = std::max(3, static_cast<int>(std::lround(0.35 * R)));
+  const int clear = std::max(3, static_cast<int>(0.4 * R));
+  std::vector<double> theta(static_cast<std::size_t>(n));
+  {
+    double prev = 0.0, acc = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const cv::Point2f t = r.contour[std::min(n - 1, k + 1)] - r.contour[std::max(0, k - 1)];
+      const double a = std::atan2(t.y, t.x);
+      if (k > 0) {
+        double da = a - prev;
+        while (da > CV_PI) da -= 2 * CV_PI;
+        while (da < -CV_PI) da += 2 * CV_PI;
+        acc += da;
+      } else {
+        acc = a;
+      }
+      theta[k] = acc;
+      prev = a;
+    }
+  }
+  // Orientation: a closed outline turns by +2 pi or -2 pi in total; convex turning has that sign.
+  double signed_area = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const cv::Point2f& p = r.contour[k];
+    const cv::Point2f& q = r.contour[(k + 1) % n];
+    signed_area += static_cast<double>(p.x) * q.y - static_cast<double>(q.x) * p.y;
+  }
+  const double convex_sign =
+      signed_area > 0 ? 1.0 : -1.0;  // image y down: positive area is clockwise on screen
+  std::vector<double> turn(static_cast<std::size_t>(n), -1e9);
+  for (int k = half; k + half < n; ++k) turn[k] = convex_sign * (theta[k + half] - theta[k - half]);
+  const double min_turn = 100.0 * CV_PI / 180.0;
   struct Cand {
     int k;
-    float prom;
     float score;
   };
   std::vector<Cand> cands;
-  for (int k = 1; k + 1 < n; ++k) {
-    if (r.excluded[k] || cv::norm(r.contour[k] - P) < options.min_tip_distance * R) continue;
+  for (int k = half; k + half < n; ++k) {
+    if (turn[k] < min_turn || r.excluded[k]) continue;
+    if (cv::norm(r.contour[k] - P) < options.min_tip_distance * R) continue;
     bool is_max = true;
-    for (int j = std::max(0, k - win); j <= std::min(n - 1, k + win) && is_max; ++j)
-      if (d[j] > d[k] || (d[j] == d[k] && j < k)) is_max = false;
+    for (int j = k - half; j <= k + half && is_max; ++j)
+      if (turn[j] > turn[k] || (turn[j] == turn[k] && j < k)) is_max = false;
     if (!is_max) continue;
     bool near_excluded = false;
     for (int j = std::max(0, k - clear); j <= std::min(n - 1, k + clear) && !near_excluded; ++j)
       near_excluded = r.excluded[j] != 0;
-    if (near_excluded || k - clear < 0 || k + clear >= n) continue;
-    float left = d[k], right = d[k];
-    for (int j = k - 1; j >= 0 && d[j] <= d[k]; --j) left = std::min(left, d[j]);
-    for (int j = k + 1; j < n && d[j] <= d[k]; ++j) right = std::min(right, d[j]);
-    const float prom = d[k] - std::max(left, right);
-    if (prom < options.min_tip_prominence * R) continue;
-    // A fingertip is a rounded end about one finger wide. Walk down both sides of the candidate
-    // along its own axis (first the direction to the palm centre, then the cap's midline) until
-    // `depth_probe` below the apex or a notch to a touching neighbour; the cap must be narrow
-    // (chord) and deep for its width (aspect), unlike a knuckle or a bump on the hand's side.
-    cv::Point2f axis = normalized(Q - r.contour[k]);
-    int ka = k, kb = k;
-    float depth_a = 0.f, depth_b = 0.f;
-    bool notch_a = false, notch_b = false;
+    if (near_excluded) continue;
+    // The apex: within the cap, the point furthest out along the cap's own axis (from the midpoint
+    // of the cap's two ends through its middle).
+    const cv::Point2f mid = 0.5f * (r.contour[k - half] + r.contour[k + half]);
+    const cv::Point2f axis = normalized(r.contour[k] - mid);
     int apex = k;
-    for (int pass = 0; pass < 2; ++pass) {
-      const cv::Point2f top = r.contour[apex];
-      auto walk = [&](int step, float& depth, bool& notch) {
-        int j = apex;
-        float prev = 0.f;
-        notch = false;
-        for (;;) {
-          const int nj = j + step;
-          if (nj <= 0 || nj >= n - 1 || r.excluded[nj]) break;
-          const float dd = dot(r.contour[nj] - top, axis);
-          if (dd < prev - 0.05f * depth_probe) {  // climbing again: a notch to a touching finger
-            notch = true;
-            break;
-          }
-          j = nj;
-          prev = std::max(prev, dd);
-          if (dd >= depth_probe) break;
-        }
-        depth = prev;
-        return j;
-      };
-      ka = walk(-1, depth_a, notch_a);
-      kb = walk(+1, depth_b, notch_b);
-      const cv::Point2f mid = 0.5f * (r.contour[ka] + r.contour[kb]);
-      // The most distal point of the cap along the refined axis is the apex.
-      axis = normalized(mid - top);
-      float best = 1e9f;
-      for (int j = ka; j <= kb; ++j) {
-        const float v = dot(r.contour[j] - mid, axis);
-        if (v < best) best = v, apex = j;
+    float best = -1e9f;
+    for (int j = k - half / 2; j <= k + half / 2; ++j) {
+      const float v = dot(r.contour[j] - mid, axis);
+      if (v > best) best = v, apex = j;
+    }
+    cands.push_back({apex, static_cast<float>(turn[k])});
+  }
+  // A blunt fingertip can show two corners; neighbouring candidates with no concave stretch between
+  // them (no notch to a touching neighbour) are one tip: its apex is the point furthest from the
+  // chord across the combined cap.
+  // One cap from two candidates: its apex is the point furthest from the chord across both.
+  auto mergeCaps = [&](const Cand& first, const Cand& second) {
+    const int a = std::max(0, first.k - half), b = std::min(n - 1, second.k + half);
+    const cv::Point2f u = normalized(r.contour[b] - r.contour[a]);
+    int apex = first.k;
+    float best = -1e9f;
+    for (int j = first.k; j <= second.k; ++j) {
+      const float h = std::abs(cross(u, r.contour[j] - r.contour[a]));
+      if (h > best) best = h, apex = j;
+    }
+    return Cand{apex, std::max(first.score, second.score)};
+  };
+  // Finger width: twice the inscribed radius on each candidate's own axis a little way in. A
+  // finger with one free edge gives half its width there; inside fingers pressed together the
+  // radius can be larger, so take a low quantile over the candidates. Tips of two fingers are at
+  // least about a finger width apart even when the fingers touch; two corners of one pale or blunt
+  // fingertip are closer.
+  double w_tip = 0.45 * R;
+  {
+    std::vector<double> ws;
+    for (const Cand& c : cands) {
+      const cv::Point2f a = r.contour[std::max(0, c.k - half)],
+                        b = r.contour[std::min(n - 1, c.k + half)];
+      const cv::Point2f in = normalized(0.5f * (a + b) - r.contour[c.k]);
+      const float chord = static_cast<float>(cv::norm(b - a));
+      std::vector<float> v;
+      for (float t = 0.6f * chord; t <= 1.2f * chord; t += 1.f)
+        v.push_back(sampleBilinear(frame.distance, r.contour[c.k] + t * in));
+      if (v.empty()) continue;
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      if (v[v.size() / 2] > 0.f) ws.push_back(2.0 * v[v.size() / 2]);
+    }
+    if (ws.size() >= 2) {
+      std::sort(ws.begin(), ws.end());
+      w_tip = ws[ws.size() >= 4 ? 1 : 0];
+    }
+  }
+  {
+    const int w = std::max(2, static_cast<int>(0.08 * R));
+    auto concaveBetween = [&](int a, int b) {
+      for (int j = a; j <= b; ++j) {
+        const int j0 = std::max(0, j - w), j1 = std::min(n - 1, j + w);
+        if (convex_sign * (theta[j1] - theta[j0]) < -15.0 * CV_PI / 180.0) return true;
+      }
+      return false;
+    };
+    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.k < b.k; });
+    std::vector<Cand> merged;
+    for (const Cand& c : cands) {
+      const bool close =
+          !merged.empty() && cv::norm(r.contour[c.k] - r.contour[merged.back().k]) < 0.7 * w_tip;
+      if (!merged.empty() && c.k - merged.back().k < 4 * half &&
+          (close || !concaveBetween(merged.back().k, c.k))) {
+        merged.back() = mergeCaps(merged.back(), c);
+      } else {
+        merged.push_back(c);
       }
     }
-    const float chord = static_cast<float>(cv::norm(r.contour[kb] - r.contour[ka]));
-    // Between two touching neighbours both walks end in notches: the cap is then only as deep as
-    // the notches, and the chord (a finger width) must do.
-    const float depth =
-        notch_a || notch_b ? std::max(depth_a, depth_b) : std::min(depth_a, depth_b);
-    const float aspect = depth / std::max(chord, 1e-3f);
-    const bool boxed_in = notch_a && notch_b;
-    if (chord < 0.15 * R || chord > 1.1 * R || (aspect < 0.22f && !(boxed_in && chord < 0.8 * R)))
-      continue;
-    cands.push_back({apex, prom, static_cast<float>(prom / R) + aspect});
+    cands = std::move(merged);
   }
   for (const auto& c : cands) r.candidates.push_back(r.contour[c.k]);
   if (cands.size() < static_cast<std::size_t>(kFingerCount)) {
@@ -302,7 +342,7 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
     const int c = thumb_first ? f : kFingerCount - 1 - f;
     r.tip_at[f] = cands[c].k;
     r.tips[f] = r.contour[cands[c].k];
-    r.tip_confidence[f] = static_cast<float>(std::min(1.0, cands[c].prom / (0.6 * R)));
+    r.tip_confidence[f] = static_cast<float>(std::min(1.0, cands[c].score / CV_PI));
   }
   for (int g = 0; g < 4; ++g) {
     const int c = thumb_first ? g : 3 - g;
@@ -337,7 +377,6 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
 
   // Touching fingers leave only a shallow notch: extend such a gap along the line between them.
   if (options.touching_gap_depth > 0.0) {
-    cv::Mat grey;
     for (int g = 1; g < 4; ++g) {    // the thumb-index web is always open on a flat hand
       const int ga = g, gb = g + 1;  // fingers on either side
       const cv::Point2f ua = normalized(r.gaps[g] - r.tips[ga]),
@@ -348,11 +387,6 @@ TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg
       if (chord_depth >= options.touching_gap_depth * r.finger_width &&
           notch > 1.6 * r.finger_width)
         continue;
-      if (grey.empty()) {
-        cv::cvtColor(small_bgr, grey, cv::COLOR_BGR2GRAY);
-        grey.convertTo(grey, CV_32F);
-        cv::GaussianBlur(grey, grey, cv::Size(0, 0), 0.8);
-      }
       const cv::Point2f dir = normalized(ua + ub);
       auto path = traceValley(grey, frame.hand_mask, r.gaps[g], dir, r.finger_width,
                               options.valley_max_length * r.finger_width);

@@ -35,10 +35,10 @@ struct TipsGaps {
   bool contour_reversed = false;  // thumb..little runs against the contour's index direction
 };
 
-// `small_bgr` is the processing-scale frame (the valley between touching fingers is traced in it).
-TipsGaps findTipsAndGaps(const cv::Mat& small_bgr, const SegmentationResult& seg,
-                         const HandFrame& frame, const TipsGapsOptions& options,
-                         const HandFrameOptions& frame_options);
+// `grey` is the processing-scale frame as smoothed CV_32F grey levels (the valley between touching
+// fingers is traced in it).
+TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, const HandFrame& frame,
+                         const TipsGapsOptions& options, const HandFrameOptions& frame_options);
 
 // Handedness from the thumb's side (dorsal view, palm down unless `palm_faces_camera`):
 // in image coordinates (y down), a right hand seen from the back has its thumb on the left when the
