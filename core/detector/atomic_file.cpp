@@ -18,7 +18,9 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
   namespace fs = std::filesystem;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+  std::string name = ".";
+  name.append(path.filename().string()).append(".tmp").append(std::to_string(rd()));
+  const fs::path tmp = dir / name;
   auto fail = [&](const std::string& what) {
     const std::string reason = what + ": " + std::strerror(errno);
     ::unlink(tmp.c_str());
