@@ -18,4 +18,5 @@ endfunction()
 
 if(FJ_BUILD_TESTS)
   add_subdirectory(core)
+  add_subdirectory(cli)
 endif()

@@ -236,9 +236,15 @@ std::string DetectorOptions::toYaml() const {
 
 DetectorOptions DetectorOptions::fromYaml(const std::string& text, const std::string& subject) {
   DetectorOptions o;
+  // OpenCV reads YAML only behind its own "%YAML:1.0" line; hand-written files rarely have it.
+  std::string yaml = text;
+  if (yaml.rfind("%YAML:", 0) != 0) {
+    if (yaml.rfind("%YAML", 0) == 0) yaml = yaml.substr(std::min(yaml.size(), yaml.find('\n') + 1));
+    yaml = "%YAML:1.0\n" + yaml;
+  }
   cv::FileStorage fs;
   try {
-    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    fs.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
   } catch (const cv::Exception& e) {
     throw Error(ErrorCode::InvalidOptions, subject, std::string("not valid YAML: ") + e.err);
   }

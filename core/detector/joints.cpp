@@ -90,11 +90,19 @@ cv::Point2f tipOnAxis(const TipsGaps& tg, int tip_at, const Axis& ax, int window
   return best;
 }
 
+// Width across the finger at `level` from the tip, in px. The edges are contour pixel centres, half
+// a pixel inside the true boundary on each side, hence the extra pixel. Where only one edge reaches
+// that level (a touching neighbour whose valley was not traced so far), twice the half-width from
+// the centre line to the free edge. 0 when neither edge reaches it.
 float widthAt(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, cv::Point2f tip,
               cv::Point2f dir, float level) {
   cv::Point2f pa, pb;
-  if (!pointAtLevel(a, tip, dir, level, pa) || !pointAtLevel(b, tip, dir, level, pb)) return 0.f;
-  return std::abs(dot(pb - pa, perp(dir)));
+  const bool ha = pointAtLevel(a, tip, dir, level, pa), hb = pointAtLevel(b, tip, dir, level, pb);
+  const cv::Point2f q = perp(dir), centre = tip + level * dir;
+  if (ha && hb) return std::abs(dot(pb - pa, q)) + 1.f;
+  if (ha) return 2.f * std::abs(dot(pa - centre, q)) + 1.f;
+  if (hb) return 2.f * std::abs(dot(pb - centre, q)) + 1.f;
+  return 0.f;
 }
 
 Keypoint kp(cv::Point2f p, float c) {
@@ -200,10 +208,12 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
                                  static_cast<float>(options.crease_search_fw) * fw);
       widths[f] = widthAt(thumb_side[f], little_side[f], tips[f], axes[f].dir, pip_dist[f]);
     }
+    // The unit is the middle finger's width; index and ring are about as wide, the little finger
+    // is clearly narrower and not used.
     float next = widths[2];
     if (!(next > 0.5f * fw && next < 1.6f * fw)) {
       std::vector<float> ok;
-      for (int f = 1; f < kFingerCount; ++f)
+      for (int f = 1; f < 4; ++f)
         if (widths[f] > 0.5f * fw && widths[f] < 1.6f * fw) ok.push_back(widths[f]);
       if (ok.empty()) {
         next = fw;
