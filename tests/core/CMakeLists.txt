@@ -7,3 +7,8 @@ fj_add_gtest(fj_io_tests
   SOURCES
     coco_test.cpp
   LIBS fj_io)
+
+fj_add_gtest(fj_stability_tests
+  SOURCES
+    stability_test.cpp
+  LIBS fj_stability)
