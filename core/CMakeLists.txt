@@ -3,3 +3,4 @@
 add_subdirectory(detector)
 add_subdirectory(io)
 add_subdirectory(stability)
+add_subdirectory(sources)

@@ -12,3 +12,8 @@ fj_add_gtest(fj_stability_tests
   SOURCES
     stability_test.cpp
   LIBS fj_stability)
+
+fj_add_gtest(fj_sources_tests
+  SOURCES
+    frame_source_test.cpp
+  LIBS fj_sources opencv_imgcodecs opencv_videoio)

@@ -1,0 +1,5 @@
+# fingerjoint::sources - where frames come from: cameras, stereo cameras, video files, image folders.
+add_library(fj_sources frame_source.cpp)
+add_library(fingerjoint::sources ALIAS fj_sources)
+target_link_libraries(fj_sources PUBLIC fj_core PRIVATE opencv_videoio opencv_imgcodecs)
+fj_set_warnings(fj_sources)
