@@ -39,9 +39,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(app)
-if(FJ_BUILD_GUI)
-  add_subdirectory(ui)
-endif()
+add_subdirectory(ui)  # always: fj_charts draws the CLI's evaluation plots; widgets need FJ_BUILD_GUI
 if(FJ_BUILD_TESTS OR FJ_BUILD_BENCHMARKS)
   add_subdirectory(tests)
 endif()

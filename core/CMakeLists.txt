@@ -2,3 +2,4 @@
 #   detector  <-  io  <-  (synth, eval, stereo, sources)
 add_subdirectory(detector)
 add_subdirectory(io)
+add_subdirectory(eval)

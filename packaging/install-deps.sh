@@ -10,6 +10,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   # GUI: Qt 6 (Widgets, OpenGLWidgets, Charts, TextToSpeech, SVG, translations)
   qt6-base-dev qt6-base-dev-tools libgl-dev libopengl-dev libglx-dev
+  libqt6opengl6-dev  # Qt6Charts' CMake package needs Qt6OpenGL's config, which qt6-base-dev lacks
   qt6-charts-dev qt6-speech-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-translations-l10n libqt6svg6 qt6-image-formats-plugins
   # VTK 9.1 (rendering only through our own Qt 6 QOpenGLWidget; never VTK's Qt 5 modules)

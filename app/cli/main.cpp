@@ -20,10 +20,50 @@ int main(int argc, char** argv) {
   d->add_option("--json", detect.json_out, "Output JSON file")->required();
   d->add_option("--overlay", overlay, "Folder for one overlay image per input");
 
+  fj::cli::EvalArgs eval;
+  std::string images_dir, eval_background, eval_options, boxes, subjects, backgrounds;
+  auto* e = app.add_subcommand(
+      "eval", "Evaluate the detector against labelled images (COCO keypoints) and write a report");
+  e->add_option("--labels", eval.labels, "COCO keypoints JSON with the 21-point hand layout")
+      ->required();
+  e->add_option("--images", images_dir,
+                "Folder of the images (default: <labels folder>/images, else the labels folder)");
+  e->add_option(
+      "--background", eval_background,
+      "Empty-table frame for all images (else each image's background field, else estimated)");
+  e->add_option("--options", eval_options, "Detector options (YAML)");
+  e->add_flag("--no-verify", eval.no_verify, "Switch verification off");
+  e->add_option(
+      "--boxes", boxes,
+      "boxes.json with person-drawn fingertip boxes: share of tips inside, for all its images");
+  e->add_option("--subjects", subjects,
+                "HandInfo.csv (columns id, imageName): subject of each image");
+  e->add_option("--backgrounds", backgrounds, "Folder of per-subject empty-table frames <id>.png");
+  e->add_flag("--sequence", eval.sequence,
+              "The images are one sequence of a still hand (file-name order): report jitter");
+  e->add_flag("--no-plots", eval.no_plots, "Do not draw the PNG plots");
+  e->add_option("--worst", eval.worst, "How many worst frames get an overlay (default 10)");
+  e->add_option("--report", eval.report_dir,
+                "Output folder for report.json, per_joint.csv, report.md and plots")
+      ->required();
+
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  } catch (const CLI::ParseError& err) {
+    const int code = app.exit(err);
+    return code == 0 ? 0 : 2;  // --help and --version succeed; bad arguments are exit code 2
+  }
+  if (e->parsed()) {
+    auto opt = [](const std::string& s) {
+      return s.empty() ? std::nullopt : std::optional<std::filesystem::path>(s);
+    };
+    eval.images_dir = opt(images_dir);
+    eval.background = opt(eval_background);
+    eval.options_file = opt(eval_options);
+    eval.boxes = opt(boxes);
+    eval.subjects = opt(subjects);
+    eval.backgrounds_dir = opt(backgrounds);
+    return fj::cli::runEval(eval, std::cout, std::cerr);
   }
   if (d->parsed()) {
     if (!background.empty()) detect.background = background;
