@@ -19,3 +19,7 @@ endfunction()
 if(FJ_BUILD_TESTS)
   add_subdirectory(core)
 endif()
+add_subdirectory(eval)  # its drawn-hand fixtures serve the benchmarks too
+if(FJ_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
