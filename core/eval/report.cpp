@@ -234,6 +234,14 @@ DetectionResult scaledResult(const DetectionResult& r, int s) {
   return o;
 }
 
+// Median finger width (px) of the evaluated labelled images; NaN when none is known.
+double medianFingerWidth(const EvalRun& run) {
+  std::vector<double> fw;
+  for (const ImageEval& im : run.images)
+    if (im.in_labels && im.evaluated() && im.fw_px > 0) fw.push_back(im.fw_px);
+  return percentile(fw, 0.5);
+}
+
 }  // namespace
 
 json reportJson(const EvalRun& run, const ReportFiles& files) {
@@ -278,7 +286,8 @@ json reportJson(const EvalRun& run, const ReportFiles& files) {
                      {"errors", s.errors},
                      {"accepted", s.accepted},
                      {"rejected", s.rejected},
-                     {"no_hand", s.no_hand}};
+                     {"no_hand", s.no_hand},
+                     {"median_fw_px", num(medianFingerWidth(run), 2)}};
   j["overall"] = pointSummaryJson(s.overall);
   j["per_kind"] = json::array();
   for (const auto& p : s.per_kind) j["per_kind"].push_back(pointSummaryJson(p));
@@ -446,7 +455,11 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
     << pct(s.overall.detection_rate) << ") |\n";
   o << "| Within 0.25 FW / 0.5 FW | " << pct(s.overall.d.within_0_25fw) << " / "
     << pct(s.overall.d.within_0_5fw) << " |\n";
-  o << "| Within 30 px (paper: 94.2 %) | " << pct(s.overall.d.within_30px) << " |\n";
+  const double fw = medianFingerWidth(run);
+  o << "| Within 30 px (paper: 94.2 % at FW 58.4 px) | " << pct(s.overall.d.within_30px);
+  if (std::isfinite(fw))
+    o << " (median FW here " << md(fw, 1) << " px: 30 px = " << md(30.0 / fw, 2) << " FW)";
+  o << " |\n";
   o << "| d median / p90 | " << md(s.overall.d.median_abs_px) << " / " << md(s.overall.d.p90_abs_px)
     << " px, " << md(s.overall.d.median_abs_fw, 3) << " / " << md(s.overall.d.p90_abs_fw, 3)
     << " FW |\n";
@@ -477,7 +490,22 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
         << " |\n";
     o << "\n";
   };
-  o << "## Per joint\n\n";
+  auto binsRow = [&](const char* name, const std::vector<double>& shares) {
+    o << "| " << name;
+    for (double v : shares) o << " | " << (s.overall.d.n > 0 ? pct(v) : std::string("-"));
+    o << " |\n";
+  };
+  o << "Distance d of all detected points, share per bin (the last one is the paper's failure "
+       "bin):\n\n| ";
+  auto label = [](std::string l) { return l.rfind("gt", 0) == 0 ? "> " + l.substr(2) : l; };
+  for (const auto& l : binLabels(pxBinEdges(), " px")) o << " | " << label(l);
+  o << " |\n|---|---|---|---|---|---|---|---|\n";
+  binsRow("d", s.overall.d.bins_px);
+  o << "\n| ";
+  for (const auto& l : binLabels(fwBinEdges(), " FW")) o << " | " << label(l);
+  o << " |\n|---|---|---|---|---|---|---|\n";
+  binsRow("d", s.overall.d.bins_fw);
+  o << "\n## Per joint\n\n";
   pointTable(s.per_point);
   o << "## Per kind\n\n";
   std::vector<PointSummary> kinds = s.per_kind;
@@ -525,7 +553,8 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
       << " frames came back with status `detected` *and* reasons; they are counted as rejected "
          "here.\n\n";
 
-  o << "## Timing (ms per frame, mean ± sd, single thread)\n\n| Stage | Accepted frames (n = "
+  o << "## Timing (ms per frame, mean ± sd, one thread, as measured by the detector)\n\n| Stage | "
+       "Accepted frames (n = "
     << s.timing.accepted.frames << ") | Flagged moving (n = " << s.timing.moving.frames
     << ") | All (n = " << s.timing.all.frames << ") |\n|---|---|---|---|\n";
   auto row = [&](const char* name, auto member) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <opencv2/core/utility.hpp>
@@ -171,8 +172,24 @@ void BM_Stage(benchmark::State& state, const BenchFrame& f, Stage stage) {
   state.SetLabel(f.source);
 }
 
-// Cycles through every photo of a set, one detector per background (as one per session).
-void BM_DetectRealPhotos(benchmark::State& state, const std::vector<BenchFrame>& frames) {
+// Cycles through every photo of a set, one detector per background (as one per session). The
+// photos are loaded on first use, so that a filtered run does not pay for them.
+void BM_DetectRealPhotos(benchmark::State& state, const std::string& set) {
+  static std::map<std::string, std::vector<BenchFrame>> loaded;
+  if (!loaded.count(set)) {
+    try {
+      loaded[set] = realPhotos(set);
+    } catch (const std::exception& e) {
+      loaded[set] = {};
+      std::cerr << "fingerjoint-bench: cannot read the real photos of " << set << ": " << e.what()
+                << "\n";
+    }
+  }
+  const std::vector<BenchFrame>& frames = loaded[set];
+  if (frames.empty()) {
+    state.SkipWithError("the real photos could not be read");
+    return;
+  }
   std::map<const void*, core::Detector> detectors;  // keyed by the background's pixels
   std::vector<core::Detector*> per_frame;
   for (const BenchFrame& f : frames) {
@@ -207,8 +224,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
 
-  // Frames live until the end of main: the benchmarks hold references.
-  static std::vector<BenchFrame> sized;
+  std::vector<BenchFrame> sized;  // copied into the registered benchmarks
   for (const cv::Size& s : kSizes) sized.push_back(makeSizedFrame(s));
   std::cerr << "fingerjoint-bench: sized frames: " << sized.front().source << "\n";
   for (const BenchFrame& f : sized) {
@@ -229,23 +245,14 @@ int main(int argc, char** argv) {
           ->UseRealTime()
           ->Unit(benchmark::kMicrosecond);
   }
-  static std::vector<std::vector<BenchFrame>> real;
-  for (const char* set : {"11k_dorsal_darktable", "11k_dorsal"}) {
-    std::vector<BenchFrame> frames;
-    try {
-      frames = realPhotos(set);
-    } catch (const std::exception& e) {
-      std::cerr << "fingerjoint-bench: cannot read the real photos of " << set << ": " << e.what()
-                << "\n";
-    }
-    if (frames.empty()) {
+  for (const std::string set : {"11k_dorsal_darktable", "11k_dorsal"}) {
+    std::error_code ec;
+    if (!std::filesystem::exists(dataDir() / set / "boxes.json", ec)) {
       std::cerr << "fingerjoint-bench: real photos not found in " << (dataDir() / set).string()
                 << ": skipping the real-photo benchmark (set FJ_DATA_DIR)\n";
       continue;
     }
-    real.push_back(std::move(frames));
-    benchmark::RegisterBenchmark((std::string("detect_real/") + set).c_str(), BM_DetectRealPhotos,
-                                 real.back())
+    benchmark::RegisterBenchmark(("detect_real/" + set).c_str(), BM_DetectRealPhotos, set)
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   }
