@@ -166,6 +166,21 @@ TEST(CliEval, SequenceJitter) {
     EXPECT_LT(p["sd_px"].get<double>(), 5.0) << p.dump();
   }
   EXPECT_NE(test::slurp(tmp / "r" / "report.md").find("## Jitter"), std::string::npos);
+
+  // A labels file can say it is a sequence itself; frames not fully inside count as moving.
+  json l = readJson(labels);
+  l["info"]["sequence"] = true;
+  for (auto& im : l["images"]) im.erase("motion_blur");
+  l["images"][3]["fully_inside"] = false;
+  test::spit(labels, l.dump());
+  const auto r2 = test::run(
+      kCli + " eval --no-plots --labels " + quote(labels) + " --report " + quote(tmp / "r2"),
+      tmp.path());
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  const json j2 = readJson(tmp / "r2" / "report.json");
+  EXPECT_FALSE(j2["jitter"].is_null());
+  EXPECT_EQ(j2["timing_ms"]["moving"]["frames"], 1);
+  EXPECT_TRUE(j2["splits"].contains("flag:fully_inside"));
 }
 
 // Bad inputs: one clear line on stderr naming the problem, exit code 2.
