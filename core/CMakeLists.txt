@@ -2,3 +2,5 @@
 #   detector  <-  io  <-  (synth, eval, stereo, sources)
 add_subdirectory(detector)
 add_subdirectory(io)
+add_subdirectory(geometry)
+add_subdirectory(synth)

@@ -18,4 +18,6 @@ endfunction()
 
 if(FJ_BUILD_TESTS)
   add_subdirectory(core)
+  add_subdirectory(geometry)
+  add_subdirectory(synth)
 endif()
