@@ -1,9 +1,10 @@
 # The command implementations are a library so that tests can call them; main.cpp only parses.
 add_library(fj_cli_commands
   detect_command.cpp
+  synth_command.cpp
 )
 target_include_directories(fj_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fj_cli_commands PUBLIC fj_core fj_io)
+target_link_libraries(fj_cli_commands PUBLIC fj_core fj_io PRIVATE fj_synth)
 target_compile_definitions(fj_cli_commands PUBLIC FJ_VERSION="${PROJECT_VERSION}")
 fj_set_warnings(fj_cli_commands)
 

@@ -21,4 +21,23 @@ struct DetectArgs {
 };
 int runDetect(const DetectArgs& args, std::ostream& err);
 
+// `synth`: synthetic hands with ground truth (core/synth). Values arrive as the user typed them and
+// are validated by runSynth, which reports a bad one in one line and returns 2.
+struct SynthArgs {
+  std::string count = "1";
+  std::string seed = "1";
+  std::string size = "1024x768";
+  std::string table = "mixed";  // dark, light or mixed
+  bool stereo = false;
+  bool sequence = false;
+  std::string motion_blur = "0";  // probability per frame
+  std::string noise = "2";        // sensor noise sigma, grey levels
+  std::string touching = "0.15";  // probability per neighbouring pair of long fingers
+  std::string partial = "0";      // probability of a hand partly outside the view
+  std::string boards = "12";      // stereo: calibration board pairs
+  bool charuco = false;           // stereo: also ChArUco board pairs
+  std::filesystem::path out = "synth";
+};
+int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err);
+
 }  // namespace fj::cli

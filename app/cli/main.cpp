@@ -20,10 +20,31 @@ int main(int argc, char** argv) {
   d->add_option("--json", detect.json_out, "Output JSON file")->required();
   d->add_option("--overlay", overlay, "Folder for one overlay image per input");
 
+  fj::cli::SynthArgs synth;
+  std::string synth_out;
+  auto* s = app.add_subcommand("synth", "Write synthetic hand images with exact ground truth");
+  s->add_option("--count", synth.count, "Number of images (stereo: pairs), >= 1");
+  s->add_option("--seed", synth.seed, "Random seed (same seed, same files)");
+  s->add_option("--size", synth.size, "Image size WxH, each side 64..8192 (default 1024x768)");
+  s->add_option("--table", synth.table, "dark, light or mixed (default mixed)");
+  s->add_flag("--stereo", synth.stereo, "Stereo pairs, calibration and boards instead of single images");
+  s->add_flag("--sequence", synth.sequence, "One still hand over all frames (tremor and noise only)");
+  s->add_option("--motion-blur", synth.motion_blur, "Probability of a motion-blurred frame (0..1)");
+  s->add_option("--noise", synth.noise, "Sensor noise sigma in grey levels (default 2)");
+  s->add_option("--touching", synth.touching, "Probability that two neighbouring fingers touch");
+  s->add_option("--partial", synth.partial, "Probability of a hand partly outside the view");
+  s->add_option("--boards", synth.boards, "Stereo: number of chessboard pairs (default 12)");
+  s->add_flag("--charuco", synth.charuco, "Stereo: also ChArUco board pairs");
+  s->add_option("--out", synth_out, "Output folder (default ./synth)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (s->parsed()) {
+    if (!synth_out.empty()) synth.out = synth_out;
+    return fj::cli::runSynth(synth, std::cout, std::cerr);
   }
   if (d->parsed()) {
     if (!background.empty()) detect.background = background;
