@@ -2,3 +2,28 @@
 # with it, headless); the GUI's widgets only with FJ_BUILD_GUI.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
 add_subdirectory(charts)
+if(NOT FJ_BUILD_GUI)
+  return()
+endif()
+
+# fingerjoint::ui - the widgets of the application.
+find_package(Qt6 6.4 REQUIRED COMPONENTS TextToSpeech)
+set(CMAKE_AUTOMOC ON)
+add_library(fj_ui
+  background_dialog.cpp
+  cv_qt.cpp
+  detection_panel.cpp
+  gui_startup.cpp
+  live_view.cpp
+  main_window.cpp
+  palette.cpp
+  patient_window.cpp
+  pipeline.cpp
+  scan_controller.cpp
+  session.cpp
+  settings_dialog.cpp
+)
+target_include_directories(fj_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fj_ui PUBLIC fj_core fj_stability fj_sources Qt6::Widgets PRIVATE Qt6::TextToSpeech)
+target_compile_definitions(fj_ui PRIVATE FJ_VERSION="${PROJECT_VERSION}")
+fj_set_warnings(fj_ui)

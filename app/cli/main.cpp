@@ -57,8 +57,10 @@ int main(int argc, char** argv) {
   s->add_option("--seed", synth.seed, "Random seed (same seed, same files)");
   s->add_option("--size", synth.size, "Image size WxH, each side 64..8192 (default 1024x768)");
   s->add_option("--table", synth.table, "dark, light or mixed (default mixed)");
-  s->add_flag("--stereo", synth.stereo, "Stereo pairs, calibration and boards instead of single images");
-  s->add_flag("--sequence", synth.sequence, "One still hand over all frames (tremor and noise only)");
+  s->add_flag("--stereo", synth.stereo,
+              "Stereo pairs, calibration and boards instead of single images");
+  s->add_flag("--sequence", synth.sequence,
+              "One still hand over all frames (tremor and noise only)");
   s->add_option("--motion-blur", synth.motion_blur, "Probability of a motion-blurred frame (0..1)");
   s->add_option("--noise", synth.noise, "Sensor noise sigma in grey levels (default 2)");
   s->add_option("--touching", synth.touching, "Probability that two neighbouring fingers touch");
@@ -78,8 +80,8 @@ int main(int argc, char** argv) {
     return fj::cli::runSynth(synth, std::cout, std::cerr);
   }
   if (e->parsed()) {
-    auto opt = [](const std::string& s) {
-      return s.empty() ? std::nullopt : std::optional<std::filesystem::path>(s);
+    auto opt = [](const std::string& text) {
+      return text.empty() ? std::nullopt : std::optional<std::filesystem::path>(text);
     };
     eval.images_dir = opt(images_dir);
     eval.background = opt(eval_background);

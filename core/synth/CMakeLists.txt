@@ -12,7 +12,7 @@ add_library(fj_synth
 )
 add_library(fingerjoint::synth ALIAS fj_synth)
 target_link_libraries(fj_synth
-  PUBLIC fj_geometry fj_core opencv_core opencv_imgproc Eigen3::Eigen nlohmann_json::nlohmann_json)
+  PUBLIC fj_geometry fj_core fj_io opencv_core opencv_imgproc Eigen3::Eigen nlohmann_json::nlohmann_json)
 fj_set_warnings(fj_synth)
 
 # ChArUco boards need OpenCV's aruco module (libopencv-contrib-dev; it does not link Qt).

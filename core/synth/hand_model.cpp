@@ -82,33 +82,6 @@ void mirror(Eigen::Vector3d& v) {
 
 }  // namespace
 
-int keypointIndex(Finger finger, JointKind kind) {
-  if (finger == Finger::Thumb) {
-    switch (kind) {
-      case JointKind::Dip:
-        return 1;  // cmc
-      case JointKind::Mcp:
-        return 2;
-      case JointKind::Pip:
-        return 3;  // ip
-      case JointKind::Tip:
-        return 4;
-    }
-  }
-  const int base = 5 + 4 * (idx(finger) - 1);
-  switch (kind) {
-    case JointKind::Mcp:
-      return base;
-    case JointKind::Pip:
-      return base + 1;
-    case JointKind::Dip:
-      return base + 2;
-    case JointKind::Tip:
-      return base + 3;
-  }
-  return 0;
-}
-
 int keypointFinger(int keypoint) {
   if (keypoint <= 0) return -1;
   if (keypoint <= 4) return 0;

@@ -24,22 +24,12 @@
 #include <vector>
 
 #include "detector/types.h"
+#include "io/coco.h"
 #include "synth/rng.h"
 
 namespace fj::core {
 
-// The 21-point hand layout of COCO-WholeBody / the project's labels.
-inline constexpr int kHandKeypointCount = 21;
-inline constexpr std::array<std::string_view, kHandKeypointCount> kHandKeypointNames = {
-    "wrist",     "thumb_cmc", "thumb_mcp",  "thumb_ip",   "thumb_tip",  "index_mcp",  "index_pip",
-    "index_dip", "index_tip", "middle_mcp", "middle_pip", "middle_dip", "middle_tip", "ring_mcp",
-    "ring_pip",  "ring_dip",  "ring_tip",   "little_mcp", "little_pip", "little_dip", "little_tip"};
-inline constexpr std::array<std::string_view, kGapCount> kGapNames = {"thumb_index", "index_middle",
-                                                                      "middle_ring", "ring_little"};
-
-// Keypoint index of a joint. Thumb: Mcp -> thumb_mcp, Pip -> thumb_ip, Tip -> thumb_tip and
-// Dip -> thumb_cmc (the thumb has no DIP; its fourth point is the CMC).
-int keypointIndex(Finger finger, JointKind kind);
+// The 21-point hand layout (kHandKeypointCount, keypointName, keypointIndex) is io/coco.h's.
 // The finger a keypoint belongs to (-1 for the wrist).
 int keypointFinger(int keypoint);
 

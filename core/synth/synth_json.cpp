@@ -62,7 +62,7 @@ ordered_json handCategory() {
   cat["id"] = 1;
   cat["name"] = "hand";
   ordered_json names = ordered_json::array();
-  for (std::string_view n : kHandKeypointNames) names.push_back(std::string(n));
+  for (int k = 0; k < kHandKeypointCount; ++k) names.push_back(std::string(keypointName(k)));
   cat["keypoints"] = names;
   cat["skeleton"] = ordered_json::array({{0, 1},   {1, 2},   {2, 3},   {3, 4},   {0, 5},   {5, 6},
                                          {6, 7},   {7, 8},   {0, 9},   {9, 10},  {10, 11}, {11, 12},
@@ -89,7 +89,7 @@ ordered_json cocoLabels(const std::vector<SynthLabelEntry>& entries, const Synth
     im["finger_width_px"] = px3(t.view.finger_width_px);
     ordered_json gaps;
     for (int g = 0; g < kGapCount; ++g)
-      gaps[std::string(kGapNames[g])] = xyv(t.view.gaps[g].px, t.view.gaps[g].visibility, px3);
+      gaps[std::string(toString(static_cast<Gap>(g)))] = xyv(t.view.gaps[g].px, t.view.gaps[g].visibility, px3);
     im["gaps"] = gaps;
     im["background"] = e.background;
     im["fully_inside"] = t.view.fully_inside;
@@ -99,11 +99,11 @@ ordered_json cocoLabels(const std::vector<SynthLabelEntry>& entries, const Synth
     im["hand_length_mm"] = px3(t.hand_length_mm);
     im["finger_width_mm"] = px3(t.finger_width_mm);
     ordered_json touching;
-    for (int g = 1; g < kGapCount; ++g) touching[std::string(kGapNames[g])] = t.touching[g];
+    for (int g = 1; g < kGapCount; ++g) touching[std::string(toString(static_cast<Gap>(g)))] = t.touching[g];
     im["touching"] = touching;
     ordered_json gaps3d;
     for (int g = 0; g < kGapCount; ++g)
-      gaps3d[std::string(kGapNames[g])] = vec3(t.view.gaps[g].table_mm, px3);
+      gaps3d[std::string(toString(static_cast<Gap>(g)))] = vec3(t.view.gaps[g].table_mm, px3);
     im["gaps_3d_mm"] = gaps3d;
     im["frame_index"] = e.frame_index;
     images.push_back(im);
@@ -140,8 +140,8 @@ ordered_json stereoTruth(const std::vector<StereoPairEntry>& pairs,
   doc["calibration"] = calibration_file;
   doc["backgrounds"] = {{"left", background_left}, {"right", background_right}};
   ordered_json names = ordered_json::array(), gap_names = ordered_json::array();
-  for (std::string_view n : kHandKeypointNames) names.push_back(std::string(n));
-  for (std::string_view n : kGapNames) gap_names.push_back(std::string(n));
+  for (int k = 0; k < kHandKeypointCount; ++k) names.push_back(std::string(keypointName(k)));
+  for (int g = 0; g < kGapCount; ++g) gap_names.push_back(std::string(toString(static_cast<Gap>(g))));
   doc["keypoint_names"] = names;
   doc["gap_names"] = gap_names;
   ordered_json jp = ordered_json::array();
@@ -161,7 +161,7 @@ ordered_json stereoTruth(const std::vector<StereoPairEntry>& pairs,
       const SynthKeypoint& l = f.left_view.keypoints[k];
       const SynthKeypoint& r = f.right_view.keypoints[k];
       ordered_json kp;
-      kp["name"] = std::string(kHandKeypointNames[k]);
+      kp["name"] = std::string(keypointName(k));
       kp["table_mm"] = vec3(l.table_mm, px4);
       kp["left"] = ordered_json::array({px4(l.px.x()), px4(l.px.y()), l.visibility});
       kp["right"] = ordered_json::array({px4(r.px.x()), px4(r.px.y()), r.visibility});
@@ -171,7 +171,7 @@ ordered_json stereoTruth(const std::vector<StereoPairEntry>& pairs,
     ordered_json gaps = ordered_json::array();
     for (int g = 0; g < kGapCount; ++g) {
       ordered_json gp;
-      gp["name"] = std::string(kGapNames[g]);
+      gp["name"] = std::string(toString(static_cast<Gap>(g)));
       for (const auto& [side, view] :
            {std::pair{"left", &f.left_view}, std::pair{"right", &f.right_view}}) {
         const SynthGap& gap = view->gaps[g];

@@ -1,0 +1,5 @@
+add_executable(fingerjoint main.cpp)
+target_link_libraries(fingerjoint PRIVATE fj_ui)
+set_target_properties(fingerjoint PROPERTIES AUTOMOC ON)
+fj_set_warnings(fingerjoint)
+install(TARGETS fingerjoint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

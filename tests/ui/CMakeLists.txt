@@ -1,0 +1,19 @@
+# QtTest tests of the widgets, run under the offscreen platform (no display needed).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+
+function(fj_add_qttest name)
+  add_executable(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE fj_ui Qt6::Test ${ARGN})
+  target_compile_definitions(${name} PRIVATE FJ_DATA_DIR="${FJ_TEST_DATA_DIR}")
+  fj_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/${name}_config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/${name}_data"
+    TIMEOUT 300)
+endfunction()
+
+fj_add_qttest(main_window_test)
+fj_add_qttest(patient_window_test)
+fj_add_qttest(session_test)
+fj_add_qttest(settings_dialog_test)

@@ -1,0 +1,83 @@
+// The operator's main window: the live view in the middle, docks for the detection panel and the
+// session, menus and toolbar for every command, a status bar with the rates and stage times.
+// The workflow itself lives in ScanController; the window only wires views and actions.
+#pragma once
+
+#include <QLabel>
+#include <QMainWindow>
+#include <QPointer>
+#include <memory>
+
+#include "live_view.h"
+#include "scan_controller.h"
+
+class QListWidget;
+class QActionGroup;
+
+namespace fj::ui {
+
+class DetectionPanel;
+class PatientWindow;
+class SettingsDialog;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  ScanController& controller() { return controller_; }
+  LiveView* liveView() const { return view_; }
+  PatientWindow* patientWindow() const { return patient_; }
+  DetectionPanel* detectionPanel() const { return panel_; }
+  // Adds a dock from another mode (labelling, 3D view, evaluation) to the window and its View menu.
+  void addModeDock(QDockWidget* dock, Qt::DockWidgetArea area);
+  QMenu* toolsMenu() const { return tools_menu_; }
+
+ public slots:
+  void startDemo();
+  void startCamera();
+  void startSideBySideCamera();
+  void startVideo();
+  void startFolder();
+  void startFolderPath(const QString& folder, double fps);
+  void captureBackground();
+  void openSettings();
+  void newSession();
+  void openSession();
+  bool saveSession();
+  bool saveSessionAs();
+  void showPatientWindow(bool full_screen);
+
+ protected:
+  void closeEvent(QCloseEvent*) override;
+  void changeEvent(QEvent*) override;
+
+ private:
+  void buildActions();
+  void retranslate();
+  void onFrame(const QImage& image, const ProcessedFrame& frame);
+  void onStableSet(int index);
+  void refreshSessionList();
+  void setLayer(bool Layers::*member, bool on);
+  void restoreSettings();
+  void saveSettings() const;
+  void applyStoredOptions();
+
+  ScanController controller_;
+  LiveView* view_ = nullptr;
+  DetectionPanel* panel_ = nullptr;
+  PatientWindow* patient_ = nullptr;
+  QListWidget* sets_ = nullptr;
+  QLabel* ready_label_ = nullptr;
+  QLabel* rates_ = nullptr;
+  QLabel* times_ = nullptr;
+  QLabel* source_label_ = nullptr;
+  QMenu* view_menu_ = nullptr;
+  QMenu* tools_menu_ = nullptr;
+  QPointer<SettingsDialog> settings_;
+  struct Ui;
+  std::unique_ptr<Ui> ui_;
+};
+
+}  // namespace fj::ui

@@ -1,0 +1,96 @@
+// The live pipeline: source -> detector -> stability monitor -> the GUI, off the GUI thread.
+// A capture thread reads frames at the source's pace into a one-frame mailbox; a detection thread
+// always takes the newest frame, so when detection is slower than the camera, frames are dropped,
+// never queued without bound. Results reach the GUI thread as queued signals.
+#pragma once
+
+#include <QObject>
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <thread>
+
+#include "detector/detection_result.h"
+#include "detector/detector_options.h"
+#include "sources/frame_source.h"
+#include "stability/stability_monitor.h"
+
+namespace fj::ui {
+
+struct ProcessedFrame {
+  cv::Mat image;  // BGR8, never modified after it is emitted (shared between threads)
+  cv::Mat right;  // stereo right image, or empty
+  double timestamp_s = 0.0;
+  long long index = 0;
+  core::DetectionResult result;
+  core::StabilityUpdate stability;
+  double camera_fps = 0.0;     // frames delivered by the source per second
+  double detection_fps = 0.0;  // frames detected per second
+  long long dropped = 0;       // frames the detector never saw so far
+};
+
+class Pipeline : public QObject {
+  Q_OBJECT
+ public:
+  explicit Pipeline(QObject* parent = nullptr);
+  ~Pipeline() override;
+
+  // Replaces the source and starts it (stops the old one first). Thread-safe against the workers.
+  void start(std::unique_ptr<core::FrameSource> source);
+  void stop();
+  bool running() const { return running_; }
+  QString sourceDescription() const;
+
+  void setDetectorOptions(const core::DetectorOptions& options);  // applies from the next frame
+  core::DetectorOptions detectorOptions() const;
+  void setStabilityOptions(const core::StabilityOptions& options);
+  core::StabilityOptions stabilityOptions() const;
+  void setBackground(const cv::Mat& background);  // empty: estimate the table from each frame
+  cv::Mat background() const;
+
+  // Averages the next `frames` frames as the empty table; checks first that no hand is in view.
+  // Answers with backgroundCaptured().
+  void captureBackground(int frames);
+  // Raw frames are written to `folder` (PNG, in a writer thread; dropped if the disk is too slow).
+  void setRecordingFolder(const QString& folder);
+
+ signals:
+  void frameProcessed(const fj::ui::ProcessedFrame& frame);
+  void sourceFailed(int code, const QString& message);  // code: core::SourceError::Code
+  void sourceEnded();
+  void backgroundCaptured(bool ok, const QString& message);
+  void recordingFailed(const QString& message);
+
+ private:
+  void captureLoop();
+  void detectLoop();
+  void writerLoop();
+
+  mutable std::mutex mutex_;
+  std::condition_variable frame_ready_;
+  std::unique_ptr<core::FrameSource> source_;
+  std::thread capture_, detect_, writer_;
+  std::atomic<bool> running_{false};
+  std::atomic<bool> stopping_{false};
+
+  // Mailbox and shared state (guarded by mutex_).
+  core::Frame latest_;
+  bool has_latest_ = false;
+  long long delivered_ = 0, processed_ = 0;
+  core::DetectorOptions detector_options_;
+  bool detector_options_changed_ = true;
+  core::StabilityOptions stability_options_;
+  bool stability_options_changed_ = true;
+  cv::Mat background_;
+  bool background_changed_ = true;
+  int background_frames_wanted_ = 0;
+  QString record_folder_;
+  std::vector<std::pair<long long, cv::Mat>> write_queue_;
+  std::condition_variable write_ready_;
+};
+
+}  // namespace fj::ui
+
+Q_DECLARE_METATYPE(fj::ui::ProcessedFrame)

@@ -1,0 +1,33 @@
+// Every QSettings key of the application, in one place (INI format, organisation "FingerJoint").
+#pragma once
+
+namespace fj::ui::keys {
+
+inline constexpr char kMainGeometry[] = "window/main_geometry";
+inline constexpr char kMainState[] = "window/main_state";
+inline constexpr char kPatientGeometry[] = "window/patient_geometry";
+inline constexpr char kPatientScreen[] = "patient/screen";
+inline constexpr char kPatientFullScreen[] = "patient/full_screen";
+inline constexpr char kPatientMirror[] = "patient/mirror";
+inline constexpr char kSpeech[] = "patient/speech";
+inline constexpr char kPatientLanguage[] = "patient/language";
+inline constexpr char kLanguage[] = "ui/language";
+inline constexpr char kLastSource[] = "source/last_kind";    // demo, camera, video, folder
+inline constexpr char kLastCamera[] = "source/last_camera";  // device index or path
+inline constexpr char kCameraWidth[] = "source/camera_width";
+inline constexpr char kCameraHeight[] = "source/camera_height";
+inline constexpr char kCameraFps[] = "source/camera_fps";
+inline constexpr char kLastVideo[] = "source/last_video";
+inline constexpr char kLastFolder[] = "source/last_folder";
+inline constexpr char kFolderFps[] = "source/folder_fps";
+inline constexpr char kLastSessionDir[] = "session/last_dir";
+inline constexpr char kLastLabelsDir[] = "labels/last_dir";
+inline constexpr char kDetectorOptionsYaml[] = "detector/options_yaml";
+inline constexpr char kStabilityTolerancePx[] = "stability/tolerance_px";
+inline constexpr char kStabilityToleranceMm[] = "stability/tolerance_mm";
+inline constexpr char kStabilityHoldS[] = "stability/hold_time_s";
+inline constexpr char kStabilityMinFrames[] = "stability/min_frames";
+inline constexpr char kLayers[] = "view/layers";
+inline constexpr char kFirstRunDone[] = "app/first_run_done";
+
+}  // namespace fj::ui::keys
