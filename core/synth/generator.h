@@ -36,7 +36,7 @@ struct SynthOptions {
   double motion_blur_min_px = 5.0, motion_blur_max_px = 16.0;  // at 1024 px width (scaled)
   double partial_probability = 0.0;  // hand placed partly outside the view
   HandOptions hand;
-  int supersampling = 3;                // rays per pixel side on silhouette pixels
+  int supersampling = 2;                // rays per pixel side on silhouette pixels (2x2)
   std::optional<PinholeCamera> camera;  // default: defaultTopDownCamera(image_size)
 
   // Throws Error(InvalidOptions, "<field>", why) for sizes outside 64..8192, negative noise,

@@ -361,7 +361,7 @@ HandModel sampleHand(Rng& rng, const HandOptions& o) {
     const Eigen::Vector2d mid = 0.5 * (fa.joints[0].head<2>() + fb.joints[0].head<2>());
     // Depth of the web from the metacarpal-head level: the MCP lies a median ~0.9 FW proximal of
     // the level of its neighbouring gaps (0.3 - 1.5 FW), as in the person-made 11k labels.
-    const double depth = rng.normalClipped(1.0, 0.22, 0.45, 1.5) * fw;
+    const double depth = rng.normalClipped(1.1, 0.3, 0.5, 1.75) * fw;
     const Eigen::Vector2d guess = mid + web.e_s * depth;
     // The apex midway between the two digits' surfaces at that level.
     const Eigen::Vector2d pa = fa.joints[0].head<2>(), pb = fb.joints[0].head<2>();

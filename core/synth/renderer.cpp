@@ -388,13 +388,13 @@ HandLayer renderHand(const HeightField& field, const ShadowMap& shadow, const Ca
     j = std::clamp(j, 0, lh - 1);
     return lattice_state[static_cast<std::size_t>(j) * lw + i];
   };
-  // Lattice cells whose 4x4 neighbourhood of lattice rays agrees (1 all miss, 2 all hit, 0 mixed).
+  // Lattice cells whose 3x3 neighbourhood of lattice rays agrees (1 all miss, 2 all hit, 0 mixed).
   std::vector<std::uint8_t> agree_cell(static_cast<std::size_t>(lw) * lh, 0);
   for (int j = 0; j < lh; ++j)
     for (int i = 0; i < lw; ++i) {
       int a = state(i, j);
-      for (int dj = -1; dj <= 2 && a; ++dj)
-        for (int di = -1; di <= 2 && a; ++di)
+      for (int dj = -1; dj <= 1 && a; ++dj)
+        for (int di = -1; di <= 1 && a; ++di)
           if (state(i + di, j + dj) != a) a = 0;
       agree_cell[static_cast<std::size_t>(j) * lw + i] = static_cast<std::uint8_t>(a);
     }

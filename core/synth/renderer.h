@@ -29,7 +29,7 @@ struct ShadingOptions {
   double ambient = 0.36;   // share of the light that does not depend on the normal
   double wrap = 0.25;      // wrap-around of the diffuse term (soft skin look)
   double specular = 0.30;  // scale of the highlights (times the gloss of the surface)
-  int supersampling = 3;   // rays per pixel side on silhouette pixels
+  int supersampling = 2;   // rays per pixel side on silhouette pixels
 };
 
 // The rendered hand, full image size; zero / one outside the visited region.
