@@ -169,7 +169,7 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
         core::SynthLabelEntry e;
         e.id = i + 1;
         e.file_name = name;
-        e.background = "../backgrounds/" + name;
+        e.background = "backgrounds/" + name;  // relative to labels.json, as in ../shared/data
         e.subject_id = "synth-" + std::to_string(options.seed) + "-" +
                        (args.sequence ? std::string("still") : numbered(i + 1, digits));
         e.size = options.image_size;
@@ -177,7 +177,7 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
         e.truth = f.truth;
         entries.push_back(std::move(e));
       }
-      core::writeFileAtomically(dir / "labels.json", core::cocoLabels(entries, run).dump(1) + "\n");
+      core::cocoLabels(entries, run).save(dir / "labels.json");
       out << "fingerjoint-cli synth: wrote " << count << " images, their backgrounds and "
           << (dir / "labels.json").string() << "\n";
       return 0;

@@ -20,11 +20,6 @@ double px4(double v) {
   return round_to(v, 4);
 }
 
-ordered_json xyv(const Eigen::Vector2d& p, int v, double (*r)(double)) {
-  if (v == 0) return ordered_json::array({0.0, 0.0, 0});
-  return ordered_json::array({r(p.x()), r(p.y()), v});
-}
-
 ordered_json vec3(const Eigen::Vector3d& p, double (*r)(double)) {
   return ordered_json::array({r(p.x()), r(p.y()), r(p.z())});
 }
@@ -57,78 +52,51 @@ ordered_json infoOf(const SynthRunInfo& run) {
 
 }  // namespace
 
-ordered_json handCategory() {
-  ordered_json cat;
-  cat["id"] = 1;
-  cat["name"] = "hand";
-  ordered_json names = ordered_json::array();
-  for (int k = 0; k < kHandKeypointCount; ++k) names.push_back(std::string(keypointName(k)));
-  cat["keypoints"] = names;
-  cat["skeleton"] = ordered_json::array({{0, 1},   {1, 2},   {2, 3},   {3, 4},   {0, 5},   {5, 6},
-                                         {6, 7},   {7, 8},   {0, 9},   {9, 10},  {10, 11}, {11, 12},
-                                         {0, 13},  {13, 14}, {14, 15}, {15, 16}, {0, 17},  {17, 18},
-                                         {18, 19}, {19, 20}, {5, 9},   {9, 13},  {13, 17}});
-  return cat;
-}
-
-ordered_json cocoLabels(const std::vector<SynthLabelEntry>& entries, const SynthRunInfo& run) {
-  ordered_json doc;
-  doc["info"] = infoOf(run);
-  ordered_json images = ordered_json::array(), annotations = ordered_json::array();
+CocoDataset cocoLabels(const std::vector<SynthLabelEntry>& entries, const SynthRunInfo& run) {
+  CocoDataset ds;
+  ds.extra_top["info"] = infoOf(run);
   for (const SynthLabelEntry& e : entries) {
     const SynthTruth& t = e.truth;
-    ordered_json im;
-    im["id"] = e.id;
-    im["file_name"] = e.file_name;
-    im["width"] = e.size.width;
-    im["height"] = e.size.height;
-    im["subject_id"] = e.subject_id;
-    im["hand"] = std::string(toString(t.side));
-    im["view"] = "dorsal";
-    im["table"] = std::string(toString(t.table));
-    im["finger_width_px"] = px3(t.view.finger_width_px);
-    ordered_json gaps;
+    ImageLabels im;
+    im.id = e.id;
+    im.file_name = e.file_name;
+    im.width = e.size.width;
+    im.height = e.size.height;
+    im.subject_id = e.subject_id;
+    im.hand = std::string(toString(t.side));
+    im.table = std::string(toString(t.table));
+    im.background = e.background;
+    im.finger_width_px = px3(t.view.finger_width_px);
     for (int g = 0; g < kGapCount; ++g)
-      gaps[std::string(toString(static_cast<Gap>(g)))] = xyv(t.view.gaps[g].px, t.view.gaps[g].visibility, px3);
-    im["gaps"] = gaps;
-    im["background"] = e.background;
-    im["fully_inside"] = t.view.fully_inside;
-    im["motion_blur"] = t.motion_blur;
-    im["motion_blur_px"] = px3(t.motion_blur_px);
-    im["motion_blur_angle_deg"] = round_to(t.motion_blur_angle_deg, 2);
-    im["hand_length_mm"] = px3(t.hand_length_mm);
-    im["finger_width_mm"] = px3(t.finger_width_mm);
+      im.gaps[g] = {{px3(t.view.gaps[g].px.x()), px3(t.view.gaps[g].px.y())}, t.view.gaps[g].visibility};
+    for (int k = 0; k < kHandKeypointCount; ++k) {
+      const SynthKeypoint& kp = t.view.keypoints[k];
+      im.keypoints[k] = {{px3(kp.px.x()), px3(kp.px.y())}, kp.visibility};
+    }
+    im.has_annotation = true;
+    ordered_json& x = im.extra_image;
+    x["view"] = "dorsal";
+    x["fully_inside"] = t.view.fully_inside;
+    x["motion_blur"] = t.motion_blur;
+    x["motion_blur_px"] = px3(t.motion_blur_px);
+    x["motion_blur_angle_deg"] = round_to(t.motion_blur_angle_deg, 2);
+    x["hand_length_mm"] = px3(t.hand_length_mm);
+    x["finger_width_mm"] = px3(t.finger_width_mm);
     ordered_json touching;
     for (int g = 1; g < kGapCount; ++g) touching[std::string(toString(static_cast<Gap>(g)))] = t.touching[g];
-    im["touching"] = touching;
+    x["touching"] = touching;
     ordered_json gaps3d;
     for (int g = 0; g < kGapCount; ++g)
       gaps3d[std::string(toString(static_cast<Gap>(g)))] = vec3(t.view.gaps[g].table_mm, px3);
-    im["gaps_3d_mm"] = gaps3d;
-    im["frame_index"] = e.frame_index;
-    images.push_back(im);
-
-    ordered_json ann;
-    ann["id"] = e.id;
-    ann["image_id"] = e.id;
-    ann["category_id"] = 1;
-    ordered_json kps = ordered_json::array(), kps3 = ordered_json::array();
-    int n = 0;
-    for (const SynthKeypoint& k : t.view.keypoints) {
-      for (const auto& v : xyv(k.px, k.visibility, px3)) kps.push_back(v);
+    x["gaps_3d_mm"] = gaps3d;
+    x["frame_index"] = e.frame_index;
+    ordered_json kps3 = ordered_json::array();
+    for (const SynthKeypoint& k : t.view.keypoints)
       for (const auto& v : vec3(k.table_mm, px3)) kps3.push_back(v);
-      if (k.visibility > 0) ++n;
-    }
-    ann["keypoints"] = kps;
-    ann["num_keypoints"] = n;
-    ann["finger_width_px"] = px3(t.view.finger_width_px);
-    ann["keypoints_3d_mm"] = kps3;
-    annotations.push_back(ann);
+    im.extra_annotation["keypoints_3d_mm"] = kps3;
+    ds.images.push_back(std::move(im));
   }
-  doc["images"] = images;
-  doc["annotations"] = annotations;
-  doc["categories"] = ordered_json::array({handCategory()});
-  return doc;
+  return ds;
 }
 
 ordered_json stereoTruth(const std::vector<StereoPairEntry>& pairs,

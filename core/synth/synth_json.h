@@ -2,8 +2,7 @@
 //
 // labels.json (mono): COCO keypoints in exactly the layout of ../shared/data/11k_dorsal/labels.json
 // (info, images, annotations, categories; 21-point hand, visibility 0/1/2), with the synthetic
-// extras. This writer is temporary: when the shared COCO module (core/io/coco.h, CocoDataset)
-// lands on main, cocoLabels() should build a CocoDataset instead and let that module write it.
+// extras, built as a CocoDataset (core/io/coco.h) that writes it.
 //
 // truth.json (stereo): per pair every keypoint's 3D position (table mm) and its 2D position and
 // visibility in both images, the gaps per image, and per calibration board its pose and corners.
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "io/coco.h"
 #include "synth/generator.h"
 #include "synth/stereo.h"
 
@@ -22,7 +22,7 @@ namespace fj::core {
 struct SynthLabelEntry {
   int id = 1;              // 1-based
   std::string file_name;   // relative to DIR/images
-  std::string background;  // relative to DIR/images, e.g. "../backgrounds/0001.png"
+  std::string background;  // relative to labels.json (as in ../shared/data), e.g. "backgrounds/0001.png"
   std::string subject_id;  // one subject per hand (a still sequence shares one)
   cv::Size size;
   int frame_index = 0;  // index given to the generator
@@ -39,10 +39,9 @@ struct SynthRunInfo {
 };
 
 // The 21 keypoint names and the skeleton of the COCO category "hand" (as in the 11k labels).
-nlohmann::ordered_json handCategory();
 
 // The labels.json document. Image px rounded to 0.001 px, mm to 0.001 mm.
-nlohmann::ordered_json cocoLabels(const std::vector<SynthLabelEntry>& entries,
+CocoDataset cocoLabels(const std::vector<SynthLabelEntry>& entries,
                                   const SynthRunInfo& run);
 
 struct StereoPairEntry {

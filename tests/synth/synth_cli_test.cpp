@@ -96,7 +96,7 @@ TEST(SynthCli, MonoWritesImagesBackgroundsAndCocoLabels) {
     EXPECT_TRUE(im.contains("motion_blur"));
     EXPECT_TRUE(im.contains("fully_inside"));
     const fs::path image = out / "images" / im["file_name"].get<std::string>();
-    const fs::path background = out / "images" / im["background"].get<std::string>();
+    const fs::path background = out / im["background"].get<std::string>();  // relative to labels.json
     ASSERT_TRUE(fs::exists(image)) << image;
     ASSERT_TRUE(fs::exists(background)) << background;
     EXPECT_EQ(background.parent_path().filename(), "backgrounds");
