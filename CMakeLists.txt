@@ -43,3 +43,4 @@ add_subdirectory(ui)  # always: fj_charts draws the CLI's evaluation plots; widg
 if(FJ_BUILD_TESTS OR FJ_BUILD_BENCHMARKS)
   add_subdirectory(tests)
 endif()
+add_subdirectory(packaging)
