@@ -13,6 +13,7 @@ add_library(fj_ui
   background_dialog.cpp
   cv_qt.cpp
   detection_panel.cpp
+  evaluation_view.cpp
   gui_startup.cpp
   live_view.cpp
   main_window.cpp
@@ -24,6 +25,6 @@ add_library(fj_ui
   settings_dialog.cpp
 )
 target_include_directories(fj_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fj_ui PUBLIC fj_core fj_stability fj_sources Qt6::Widgets PRIVATE Qt6::TextToSpeech)
+target_link_libraries(fj_ui PUBLIC fj_core fj_stability fj_sources fj_eval fj_charts Qt6::Widgets PRIVATE Qt6::TextToSpeech)
 target_compile_definitions(fj_ui PRIVATE FJ_VERSION="${PROJECT_VERSION}")
 fj_set_warnings(fj_ui)

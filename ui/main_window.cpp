@@ -22,6 +22,7 @@
 #include "background_dialog.h"
 #include "detection_panel.h"
 #include "detector/errors.h"
+#include "evaluation_view.h"
 #include "patient_window.h"
 #include "settings_dialog.h"
 #include "settings_keys.h"
@@ -38,7 +39,8 @@ struct MainWindow::Ui {
   QAction *zoom_in, *zoom_out, *zoom_fit, *zoom_1, *patient, *patient_full, *speech, *mirror;
   QAction *capture_bg, *clear_bg, *either, *left, *right, *settings, *about, *shortcuts;
   std::vector<std::pair<QAction*, bool Layers::*>> layers;
-  QDockWidget *panel_dock, *session_dock;
+  QDockWidget *panel_dock, *session_dock, *eval_dock;
+  QAction* evaluate;
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_unique<Ui>()) {
@@ -63,6 +65,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   ui_->session_dock->setObjectName(QStringLiteral("SessionDock"));
   ui_->session_dock->setWidget(session_box);
   addDockWidget(Qt::RightDockWidgetArea, ui_->session_dock);
+
+  evaluation_ = new EvaluationView(this);
+  ui_->eval_dock = new QDockWidget(this);
+  ui_->eval_dock->setObjectName(QStringLiteral("EvaluationDock"));
+  ui_->eval_dock->setWidget(evaluation_);
+  addDockWidget(Qt::BottomDockWidgetArea, ui_->eval_dock);
+  ui_->eval_dock->hide();
 
   patient_ = new PatientWindow(nullptr);
   rates_ = new QLabel(this);
@@ -190,6 +199,7 @@ void MainWindow::buildActions() {
   u.view->addSeparator();
   u.view->addAction(u.panel_dock->toggleViewAction());
   u.view->addAction(u.session_dock->toggleViewAction());
+  u.view->addAction(u.eval_dock->toggleViewAction());
 
   u.scan = menuBar()->addMenu(QString());
   u.capture_bg = u.scan->addAction(QString(), QKeySequence(Qt::CTRL | Qt::Key_B), this,
@@ -286,6 +296,8 @@ void MainWindow::retranslate() {
   u.right->setText(tr("&Right hand"));
   u.tools->setTitle(tr("&Tools"));
   u.settings->setText(tr("&Settings…"));
+  u.evaluate->setText(tr("&Evaluate a labelled dataset…"));
+  u.eval_dock->setWindowTitle(tr("Evaluation"));
   u.help->setTitle(tr("&Help"));
   u.shortcuts->setText(tr("&Keyboard shortcuts"));
   u.about->setText(tr("&About FingerJoint"));

@@ -17,6 +17,7 @@ class QActionGroup;
 namespace fj::ui {
 
 class DetectionPanel;
+class EvaluationView;
 class PatientWindow;
 class SettingsDialog;
 
@@ -30,6 +31,7 @@ class MainWindow : public QMainWindow {
   LiveView* liveView() const { return view_; }
   PatientWindow* patientWindow() const { return patient_; }
   DetectionPanel* detectionPanel() const { return panel_; }
+  EvaluationView* evaluationView() const { return evaluation_; }
   // Adds a dock from another mode (labelling, 3D view, evaluation) to the window and its View menu.
   void addModeDock(QDockWidget* dock, Qt::DockWidgetArea area);
   QMenu* toolsMenu() const { return tools_menu_; }
@@ -67,6 +69,7 @@ class MainWindow : public QMainWindow {
   ScanController controller_;
   LiveView* view_ = nullptr;
   DetectionPanel* panel_ = nullptr;
+  EvaluationView* evaluation_ = nullptr;
   PatientWindow* patient_ = nullptr;
   QListWidget* sets_ = nullptr;
   QLabel* ready_label_ = nullptr;

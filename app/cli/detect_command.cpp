@@ -8,6 +8,7 @@
 #include "detector/image_io.h"
 #include "detector/overlay.h"
 #include "io/result_json.h"
+#include "progress.h"
 
 namespace fj::cli {
 
@@ -37,7 +38,10 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
 
   nlohmann::ordered_json images = nlohmann::ordered_json::array();
   int failed = 0;
+  TerminalProgress progress(err);
+  int done = 0;
   for (const std::string& file : args.images) {
+    progress.update(++done, static_cast<int>(args.images.size()), file);
     cv::Mat image;
     try {
       image = core::loadImage(file);
@@ -45,12 +49,14 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
       const bool unsupported = e.code() == core::ErrorCode::ImageUnsupported;
       images.push_back(
           core::errorEntry(file, unsupported ? "image_unsupported" : "image_unreadable", e.what()));
+      progress.finish();
       err << "fingerjoint-cli detect: " << e.what() << "\n";
       ++failed;
       continue;
     }
     const core::DetectionResult result = detector.detect(image);
     if (result.status == core::Status::Error) {
+      progress.finish();
       err << "fingerjoint-cli detect: " << file << ": " << result.error_message << "\n";
       ++failed;
     }
@@ -65,6 +71,7 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
       }
     }
   }
+  progress.finish();
   try {
     core::writeFileAtomically(args.json_out, core::resultsDocument(images).dump(2) + "\n");
   } catch (const Error& e) {

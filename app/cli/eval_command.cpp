@@ -8,6 +8,7 @@
 #include "detector/errors.h"
 #include "eval/report.h"
 #include "eval/runner.h"
+#include "progress.h"
 
 namespace fj::cli {
 
@@ -41,10 +42,15 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
   config.worst_count = args.worst;
 
   core::EvalRun run;
+  TerminalProgress progress(err);
   try {
     core::prepareReportFolder(args.report_dir);
-    run = core::runEvaluation(config);
+    run = core::runEvaluation(config, [&](int done, int total, const std::string& file) {
+      progress.update(done, total, file);
+    });
+    progress.finish();
   } catch (const core::Error& e) {
+    progress.finish();
     err << prefix << e.what() << "\n";
     return 2;
   }

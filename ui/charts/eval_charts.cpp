@@ -308,19 +308,15 @@ QImage renderHistogramGrid(const HistogramGridSpec& spec, QSize panel) {
   return img;
 }
 
-std::vector<std::string> writeEvaluationCharts(const core::EvalRun& run,
-                                               const std::filesystem::path& dir) {
+std::vector<NamedChart> renderEvaluationCharts(const core::EvalRun& run) {
   ensureChartApplication();
   const std::vector<PointErrors> e = collect(run);
   const PointErrors& all = e[core::kPointSlotCount];
   const QString n_all = QStringLiteral(" (%1 points, %2 accepted frames)")
                             .arg(all.d_px.size())
                             .arg(run.summary.accepted);
-  std::vector<std::string> files;
-  auto save = [&](const QImage& img, const std::string& name) {
-    savePng(img, dir / name);
-    files.push_back(name);
-  };
+  std::vector<NamedChart> charts;
+  auto save = [&](const QImage& img, const std::string& name) { charts.push_back({name, img}); };
 
   {  // Figure 8: cumulative distributions of d, |w|, |h|.
     CumulativeChartSpec s;
@@ -428,6 +424,16 @@ std::vector<std::string> writeEvaluationCharts(const core::EvalRun& run,
       g.columns = 1;
     }
     save(renderHistogramGrid(g), v.file);
+  }
+  return charts;
+}
+
+std::vector<std::string> writeEvaluationCharts(const core::EvalRun& run,
+                                               const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  for (const NamedChart& c : renderEvaluationCharts(run)) {
+    savePng(c.image, dir / c.file_name);
+    files.push_back(c.file_name);
   }
   return files;
 }

@@ -60,6 +60,13 @@ struct HistogramGridSpec {
 // failure column (|e| > limit) is drawn apart, in red, labelled "fail".
 QImage renderHistogramGrid(const HistogramGridSpec& spec, QSize panel_size = {360, 270});
 
+struct NamedChart {
+  std::string file_name;  // e.g. "cumulative_fw.png"
+  QImage image;
+};
+// The figures of an evaluation (the same the CLI writes and the GUI's evaluation view shows).
+std::vector<NamedChart> renderEvaluationCharts(const core::EvalRun& run);
+
 // Renders the figures of an evaluation into `dir` as PNG (written atomically) and returns their
 // file names: cumulative_px.png, cumulative_fw.png, cumulative_by_kind_fw.png, hist_w_px.png,
 // hist_h_px.png, hist_w_fw.png, hist_h_fw.png. Uses the accepted frames' detected points. Calls
