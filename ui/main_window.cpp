@@ -229,6 +229,10 @@ void MainWindow::buildActions() {
       u.tools->addAction(QString(), QKeySequence::Preferences, this, &MainWindow::openSettings);
   if (u.settings->shortcut().isEmpty())
     u.settings->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+  u.evaluate = u.tools->addAction(QString(), QKeySequence(Qt::CTRL | Qt::Key_E), this, [this] {
+    ui_->eval_dock->show();
+    ui_->eval_dock->raise();
+  });
 
   u.help = menuBar()->addMenu(QString());
   u.shortcuts = u.help->addAction(QString(), QKeySequence::HelpContents, this, [this] {
