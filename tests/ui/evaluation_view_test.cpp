@@ -1,6 +1,8 @@
 // The evaluation view runs the evaluation in the background and shows the CLI's figures.
 #include <QtTest>
 
+#include "strict_main.h"
+
 #include <QTabWidget>
 #include <QTemporaryDir>
 
@@ -69,5 +71,5 @@ class EvaluationViewTest : public QObject {
   }
 };
 
-QTEST_MAIN(EvaluationViewTest)
+FJ_QTEST_MAIN(EvaluationViewTest)
 #include "evaluation_view_test.moc"

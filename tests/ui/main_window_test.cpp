@@ -2,6 +2,8 @@
 // toggle, the patient view follows, a failing camera gives a message and the application survives.
 #include <QtTest>
 
+#include "strict_main.h"
+
 #include <QAction>
 #include <QMenuBar>
 #include <QStatusBar>
@@ -110,5 +112,5 @@ class MainWindowTest : public QObject {
   }
 };
 
-QTEST_MAIN(MainWindowTest)
+FJ_QTEST_MAIN(MainWindowTest)
 #include "main_window_test.moc"

@@ -1,6 +1,8 @@
 // The stability monitor drives the patient window through its states on a scripted stream.
 #include <QtTest>
 
+#include "strict_main.h"
+
 #include "patient_window.h"
 #include "stability/stability_monitor.h"
 
@@ -88,5 +90,5 @@ class PatientWindowTest : public QObject {
   }
 };
 
-QTEST_MAIN(PatientWindowTest)
+FJ_QTEST_MAIN(PatientWindowTest)
 #include "patient_window_test.moc"

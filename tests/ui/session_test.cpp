@@ -1,6 +1,8 @@
 // Sessions are saved as a folder and reload unchanged; damaged files give a clear error.
 #include <QtTest>
 
+#include "strict_main.h"
+
 #include <QTemporaryDir>
 
 #include "detector/detector_options.h"
@@ -68,5 +70,5 @@ class SessionTest : public QObject {
   }
 };
 
-QTEST_MAIN(SessionTest)
+FJ_QTEST_MAIN(SessionTest)
 #include "session_test.moc"

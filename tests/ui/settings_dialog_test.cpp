@@ -1,6 +1,8 @@
 // The settings dialog is generated from the parameter table and applies changes live.
 #include <QtTest>
 
+#include "strict_main.h"
+
 #include <QDoubleSpinBox>
 #include <QTabWidget>
 
@@ -40,5 +42,5 @@ class SettingsDialogTest : public QObject {
   }
 };
 
-QTEST_MAIN(SettingsDialogTest)
+FJ_QTEST_MAIN(SettingsDialogTest)
 #include "settings_dialog_test.moc"
