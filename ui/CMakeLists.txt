@@ -14,6 +14,7 @@ add_library(fj_ui
   cv_qt.cpp
   detection_panel.cpp
   evaluation_view.cpp
+  first_start_wizard.cpp
   gui_startup.cpp
   live_view.cpp
   main_window.cpp

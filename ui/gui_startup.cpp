@@ -13,6 +13,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "first_start_wizard.h"
 #include "main_window.h"
 #include "patient_window.h"
 #include "settings_keys.h"
@@ -170,6 +171,18 @@ void runStartup(MainWindow& window, const StartupOptions& o) {
         QStringLiteral("video"));
   else if (!o.images.isEmpty())
     window.startFolderPath(o.images, o.fps);
+  const bool source_given =
+      o.demo || !o.camera.isEmpty() || !o.video.isEmpty() || !o.images.isEmpty();
+  QSettings settings;
+  if (!source_given && o.quit_after_s <= 0 &&
+      !settings.value(keys::kFirstRunDone, false).toBool()) {
+    settings.setValue(keys::kFirstRunDone, true);
+    QTimer::singleShot(0, &window, [&window] {
+      auto* wizard = new FirstStartWizard(window, &window);
+      wizard->setAttribute(Qt::WA_DeleteOnClose);
+      wizard->show();
+    });
+  }
   if (o.show_patient) window.showPatientWindow(o.patient_full_screen);
   if (o.quit_after_s > 0) {
     QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&window, o] {
