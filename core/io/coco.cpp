@@ -22,10 +22,12 @@ constexpr std::array<std::string_view, kGapCount> kGapNames = {"thumb_index", "i
                                                                "middle_ring", "ring_little"};
 
 const std::set<std::string> kKnownImageFields = {
-    "id",    "file_name",  "width",           "height", "subject_id",     "hand",
-    "table", "background", "finger_width_px", "gaps",   "fingertip_boxes"};
+    "id",      "file_name",        "width",           "height", "subject_id",      "hand",
+    "table",   "background",       "finger_width_px", "gaps",   "fingertip_boxes", "notes",
+    "flagged", "finger_width_line"};
 const std::set<std::string> kComputedAnnotationFields = {
-    "id", "image_id", "category_id", "keypoints", "num_keypoints", "bbox", "area", "iscrowd"};
+    "id",   "image_id", "category_id", "keypoints",       "num_keypoints",
+    "bbox", "area",     "iscrowd",     "absent_keypoints"};
 
 [[noreturn]] void invalid(const std::string& subject, const std::string& where,
                           const std::string& what) {
@@ -109,6 +111,10 @@ const std::vector<std::pair<int, int>>& handSkeleton() {
 int ImageLabels::labelledCount() const {
   return static_cast<int>(std::count_if(keypoints.begin(), keypoints.end(),
                                         [](const LabelledPoint& p) { return p.labelled(); }));
+}
+
+int ImageLabels::absentCount() const {
+  return static_cast<int>(std::count(absent.begin(), absent.end(), true));
 }
 
 CocoDataset CocoDataset::fromJson(const std::string& content, const std::string& subject) {
@@ -225,6 +231,22 @@ CocoDataset CocoDataset::fromJson(const std::string& content, const std::string&
                                          number(box[2], subject, w), number(box[3], subject, w));
       }
     }
+    if (im.contains("notes") && !im["notes"].is_null())
+      lab.notes = text(im["notes"], subject, img + " notes");
+    if (im.contains("flagged") && !im["flagged"].is_null()) {
+      if (!im["flagged"].is_boolean()) invalid(subject, img + " flagged", "must be true or false");
+      lab.flagged = im["flagged"].get<bool>();
+    }
+    if (im.contains("finger_width_line") && !im["finger_width_line"].is_null()) {
+      const json& l = im["finger_width_line"];
+      const std::string w = img + " finger_width_line";
+      if (!l.is_array() || l.size() != 2 || !l[0].is_array() || l[0].size() != 2 ||
+          !l[1].is_array() || l[1].size() != 2)
+        invalid(subject, w, "must be [[x, y], [x, y]]");
+      lab.finger_width_line = std::array<cv::Point2d, 2>{
+          cv::Point2d(number(l[0][0], subject, w), number(l[0][1], subject, w)),
+          cv::Point2d(number(l[1][0], subject, w), number(l[1][1], subject, w))};
+    }
     for (auto it = im.begin(); it != im.end(); ++it)
       if (!kKnownImageFields.count(it.key())) lab.extra_image[it.key()] = it.value();
     by_id[lab.id] = ds.images.size();
@@ -274,6 +296,19 @@ CocoDataset CocoDataset::fromJson(const std::string& content, const std::string&
                       std::to_string(lab.height) + " image");
         lab.keypoints[map_to_layout[k]] = p;
       }
+      if (a.contains("absent_keypoints") && !a["absent_keypoints"].is_null()) {
+        const json& absent_names = a["absent_keypoints"];
+        if (!absent_names.is_array())
+          invalid(subject, img + " absent_keypoints", "must be an array of keypoint names");
+        for (const auto& n : absent_names) {
+          const std::string name = text(n, subject, img + " absent_keypoints");
+          const auto k = keypointIndex(name);
+          if (!k) invalid(subject, img + " absent_keypoints", "unknown keypoint '" + name + "'");
+          if (lab.keypoints[*k].labelled())
+            invalid(subject, img + " keypoint " + name, "is labelled and also listed as absent");
+          lab.absent[*k] = true;
+        }
+      }
       for (auto it = a.begin(); it != a.end(); ++it)
         if (!kComputedAnnotationFields.count(it.key())) lab.extra_annotation[it.key()] = it.value();
       if (a.contains("id") && a["id"].is_number_integer())
@@ -289,7 +324,12 @@ CocoDataset CocoDataset::load(const std::filesystem::path& path) {
 }
 
 std::string CocoDataset::toJson() const {
-  json root = extra_top;
+  // COCO tools (Datumaro/CVAT among them) refuse files without "info" and "licenses".
+  json root;
+  root["info"] = extra_top.contains("info") ? extra_top["info"] : json::object();
+  root["licenses"] = extra_top.contains("licenses") ? extra_top["licenses"] : json::array();
+  for (auto it = extra_top.begin(); it != extra_top.end(); ++it)
+    if (it.key() != "info" && it.key() != "licenses") root[it.key()] = it.value();
   json imgs = json::array(), anns = json::array();
   long long next_ann_id = 1;
   for (const auto& im : images)
@@ -317,11 +357,18 @@ std::string CocoDataset::toJson() const {
         b.push_back(json::array({r.x, r.y, r.width, r.height}));
       j["fingertip_boxes"] = b;
     }
+    if (im.notes) j["notes"] = *im.notes;
+    if (im.flagged) j["flagged"] = true;
+    if (im.finger_width_line) {
+      const auto& l = *im.finger_width_line;
+      j["finger_width_line"] =
+          json::array({json::array({l[0].x, l[0].y}), json::array({l[1].x, l[1].y})});
+    }
     for (auto it = im.extra_image.begin(); it != im.extra_image.end(); ++it)
       j[it.key()] = it.value();
     imgs.push_back(j);
 
-    if (!im.has_annotation && im.labelledCount() == 0) continue;
+    if (!im.has_annotation && im.labelledCount() == 0 && im.absentCount() == 0) continue;
     json a;
     const long long ann_id = im.annotation_id ? *im.annotation_id : next_ann_id++;
     a["id"] = ann_id;
@@ -342,8 +389,16 @@ std::string CocoDataset::toJson() const {
     if (x1 >= x0) {
       a["bbox"] = json::array({x0, y0, x1 - x0, y1 - y0});
       a["area"] = (x1 - x0) * (y1 - y0);
+    } else {  // COCO evaluation reads bbox and area of every annotation
+      a["bbox"] = json::array({0.0, 0.0, 0.0, 0.0});
+      a["area"] = 0.0;
     }
     a["iscrowd"] = 0;
+    json absent_names = json::array();
+    for (int k = 0; k < kHandKeypointCount; ++k)
+      if (im.absent[k] && !im.keypoints[k].labelled())
+        absent_names.push_back(std::string(kNames[k]));
+    if (!absent_names.empty()) a["absent_keypoints"] = absent_names;
     for (auto it = im.extra_annotation.begin(); it != im.extra_annotation.end(); ++it)
       a[it.key()] = it.value();
     anns.push_back(a);
@@ -356,11 +411,11 @@ std::string CocoDataset::toJson() const {
   json kn = json::array();
   for (auto n : kNames) kn.push_back(std::string(n));
   cat["keypoints"] = kn;
-  if (!cat.contains("skeleton")) {
-    json sk = json::array();
-    for (const auto& [a, b] : handSkeleton()) sk.push_back(json::array({a, b}));
-    cat["skeleton"] = sk;
-  }
+  // Always the layout's own skeleton: the keypoints were rewritten in the layout's order, so a
+  // skeleton read from the file may index another order. COCO numbers skeleton keypoints from 1.
+  json sk = json::array();
+  for (const auto& [a, b] : handSkeleton()) sk.push_back(json::array({a + 1, b + 1}));
+  cat["skeleton"] = sk;
   root["categories"] = json::array({cat});
   return root.dump(2) + "\n";
 }

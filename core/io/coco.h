@@ -22,7 +22,8 @@ std::string_view keypointName(int index);
 std::optional<int> keypointIndex(std::string_view name);
 // Index of a finger's joint in the layout; the thumb's Pip is its IP joint and it has no Dip (-1).
 int keypointIndex(Finger finger, JointKind kind);
-// The layout's skeleton as pairs of indices (0-based), for drawing.
+// The layout's skeleton as pairs of indices (0-based), for drawing. Files get it 1-based, as COCO
+// defines the category's "skeleton".
 const std::vector<std::pair<int, int>>& handSkeleton();
 
 // COCO visibility: 0 not labelled, 1 labelled but occluded or estimated, 2 visible.
@@ -46,6 +47,15 @@ struct ImageLabels {
   std::array<LabelledPoint, kGapCount>
       gaps{};  // thumb_index, index_middle, middle_ring, ring_little
   std::vector<cv::Rect2d> fingertip_boxes;
+  // Written by the labelling tool (all optional; other tools keep or ignore them).
+  std::optional<std::string> notes;  // the annotator's free text ("notes")
+  bool flagged = false;              // marked for review ("flagged": true; absent when false)
+  // The two clicks that measured finger_width_px, image px ("finger_width_line": [[x, y], [x, y]]).
+  std::optional<std::array<cv::Point2d, 2>> finger_width_line;
+  // Keypoints the annotator decided are not in the image (amputated, outside the view): visibility
+  // 0 like an unlabelled point, but a decision rather than a gap. Stored in the annotation as
+  // "absent_keypoints": [names]; a keypoint cannot be both labelled and absent.
+  std::array<bool, kHandKeypointCount> absent{};
   // Everything else, kept verbatim: unknown fields of the image and of its annotation.
   nlohmann::ordered_json extra_image = nlohmann::ordered_json::object();
   nlohmann::ordered_json extra_annotation = nlohmann::ordered_json::object();
@@ -53,6 +63,7 @@ struct ImageLabels {
   std::optional<long long> annotation_id;  // its id as read (new annotations get fresh ids)
 
   int labelledCount() const;
+  int absentCount() const;
 };
 
 struct CocoDataset {
@@ -66,7 +77,9 @@ struct CocoDataset {
   // the image (file name or id) and the field that is wrong; Error(FileNotFound/...) from reading.
   static CocoDataset load(const std::filesystem::path& path);
   static CocoDataset fromJson(const std::string& text, const std::string& subject);
-  // Serialises (2-space indented) and writes atomically. Throws Error(WriteFailed).
+  // Serialises (2-space indented) and writes atomically. Throws Error(WriteFailed). The output
+  // always has the sections COCO tools expect ("info", "licenses", "images", "annotations",
+  // "categories"); the category lists the 21-point layout with its 1-based "skeleton".
   void save(const std::filesystem::path& path) const;
   std::string toJson() const;
 

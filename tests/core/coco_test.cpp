@@ -142,6 +142,77 @@ TEST(Coco, BadFilesNameTheProblem) {
   EXPECT_THROW(CocoDataset::fromJson("{\"images\": [", "trunc.json"), Error);
 }
 
+TEST(Coco, LabellingFieldsRoundTrip) {
+  CocoDataset ds = CocoDataset::fromJson(minimalFile().dump(), "t");
+  ImageLabels& im = ds.images[0];
+  im.notes = "ring on the middle finger";
+  im.flagged = true;
+  im.finger_width_line = std::array<cv::Point2d, 2>{cv::Point2d(1.5, 2.25), cv::Point2d(11.0, 3.0)};
+  im.keypoints[7].visibility = 0;  // index_dip
+  im.absent[7] = true;
+  const json j = json::parse(ds.toJson());
+  EXPECT_EQ(j["images"][0]["notes"], "ring on the middle finger");
+  EXPECT_EQ(j["images"][0]["flagged"], true);
+  EXPECT_EQ(j["images"][0]["finger_width_line"][1][0], 11.0);
+  EXPECT_EQ(j["annotations"][0]["absent_keypoints"], json::array({"index_dip"}));
+  const CocoDataset back = CocoDataset::fromJson(ds.toJson(), "t2");
+  EXPECT_EQ(*back.images[0].notes, *im.notes);
+  EXPECT_TRUE(back.images[0].flagged);
+  ASSERT_TRUE(back.images[0].finger_width_line);
+  EXPECT_DOUBLE_EQ((*back.images[0].finger_width_line)[0].y, 2.25);
+  EXPECT_TRUE(back.images[0].absent[7]);
+  EXPECT_EQ(back.images[0].absentCount(), 1);
+  EXPECT_EQ(back.toJson(), ds.toJson());
+  // Not flagged: no field at all (other tools see nothing new).
+  ds.images[0].flagged = false;
+  EXPECT_FALSE(json::parse(ds.toJson())["images"][0].contains("flagged"));
+}
+
+TEST(Coco, AbsentKeypointsAreValidated) {
+  {
+    json j = minimalFile();
+    j["annotations"][0]["absent_keypoints"] = json::array({"sixth_finger"});
+    EXPECT_NE(messageOf(j).find("sixth_finger"), std::string::npos);
+  }
+  {
+    json j = minimalFile();  // little_tip (index 20) is labelled with visibility 2
+    j["annotations"][0]["absent_keypoints"] = json::array({"little_tip"});
+    EXPECT_NE(messageOf(j).find("little_tip"), std::string::npos);
+  }
+  {
+    json j = minimalFile();
+    j["images"][0]["flagged"] = "yes";
+    EXPECT_NE(messageOf(j).find("flagged"), std::string::npos);
+  }
+}
+
+TEST(Coco, WritesTheSectionsCocoToolsExpect) {
+  json in = minimalFile();
+  in.erase("info");
+  in["categories"][0]["skeleton"] = json::array({json::array({0, 1})});  // a 0-based skeleton
+  CocoDataset ds = CocoDataset::fromJson(in.dump(), "t");
+  ImageLabels empty;
+  empty.id = 8;
+  empty.file_name = "b.png";
+  empty.width = empty.height = 32;
+  empty.has_annotation = true;
+  ds.images.push_back(empty);
+  const json j = json::parse(ds.toJson());
+  for (const char* key : {"info", "licenses", "images", "annotations", "categories"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const json& sk = j["categories"][0]["skeleton"];
+  ASSERT_EQ(sk.size(), handSkeleton().size());
+  for (const auto& edge : sk) {  // 1-based: COCO's convention
+    EXPECT_GE(edge[0].get<int>(), 1);
+    EXPECT_LE(edge[1].get<int>(), kHandKeypointCount);
+  }
+  EXPECT_EQ(sk[0], json::array({1, 2}));
+  for (const auto& a : j["annotations"]) {
+    EXPECT_TRUE(a.contains("bbox"));
+    EXPECT_TRUE(a.contains("area"));
+  }
+}
+
 TEST(Coco, RealLabelsRoundTrip) {
   const std::filesystem::path file =
       std::filesystem::path(FJ_DATA_DIR) / "11k_dorsal" / "labels.json";
