@@ -1,5 +1,6 @@
 # The command implementations are a library so that tests can call them; main.cpp only parses.
 add_library(fj_cli_commands
+  compare_labels_command.cpp
   detect_command.cpp
 )
 target_include_directories(fj_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

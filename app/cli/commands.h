@@ -21,4 +21,11 @@ struct DetectArgs {
 };
 int runDetect(const DetectArgs& args, std::ostream& err);
 
+// compare-labels A B: per-joint disagreement of two labels files (COCO, or the JSON of detect).
+struct CompareLabelsArgs {
+  std::filesystem::path a, b;
+  std::optional<std::filesystem::path> json_out;
+};
+int runCompareLabels(const CompareLabelsArgs& args, std::ostream& out, std::ostream& err);
+
 }  // namespace fj::cli

@@ -23,6 +23,16 @@ int main(int argc, char** argv) {
   d->add_option("--json", detect.json_out, "Output JSON file")->required();
   d->add_option("--overlay", overlay, "Folder for one overlay image per input");
 
+  fj::cli::CompareLabelsArgs compare;
+  std::string compare_json;
+  auto* cl = app.add_subcommand(
+      "compare-labels",
+      "Per-joint disagreement between two labels files (COCO keypoints, or the JSON of detect)");
+  cl->add_option("a", compare.a, "Reference labels (COCO keypoints JSON)")->required();
+  cl->add_option("b", compare.b, "Labels to compare: a second annotator's file or detect's JSON")
+      ->required();
+  cl->add_option("--json", compare_json, "Also write the comparison as JSON");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +43,10 @@ int main(int argc, char** argv) {
     if (!options_file.empty()) detect.options_file = options_file;
     if (!overlay.empty()) detect.overlay_dir = overlay;
     return fj::cli::runDetect(detect, std::cerr);
+  }
+  if (cl->parsed()) {
+    if (!compare_json.empty()) compare.json_out = compare_json;
+    return fj::cli::runCompareLabels(compare, std::cout, std::cerr);
   }
   return 2;
 }

@@ -1,6 +1,8 @@
 # fingerjoint::io - file formats on top of the detector: detection JSON, COCO keypoint datasets.
 add_library(fj_io
   coco.cpp
+  label_compare.cpp
+  label_csv.cpp
   result_json.cpp
 )
 add_library(fingerjoint::io ALIAS fj_io)
