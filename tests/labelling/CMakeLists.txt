@@ -26,5 +26,5 @@ if(TARGET fj_labelling)
     set_tests_properties(${name} PROPERTIES TIMEOUT 120
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${config_home}")
   endfunction()
-  # fj_add_qtest(fj_labelling_widget_tests labelling_widget_test.cpp)
+  fj_add_qtest(fj_labelling_widget_tests labelling_widget_test.cpp)
 endif()
