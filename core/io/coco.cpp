@@ -408,6 +408,7 @@ std::string CocoDataset::toJson() const {
   json cat = category.empty() ? json::object() : category;
   if (!cat.contains("id")) cat["id"] = 1;
   if (!cat.contains("name")) cat["name"] = "hand";
+  if (!cat.contains("supercategory")) cat["supercategory"] = "hand";  // read as cat[...] by many
   json kn = json::array();
   for (auto n : kNames) kn.push_back(std::string(n));
   cat["keypoints"] = kn;

@@ -200,6 +200,7 @@ TEST(Coco, WritesTheSectionsCocoToolsExpect) {
   const json j = json::parse(ds.toJson());
   for (const char* key : {"info", "licenses", "images", "annotations", "categories"})
     EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["categories"][0]["supercategory"], "hand");
   const json& sk = j["categories"][0]["skeleton"];
   ASSERT_EQ(sk.size(), handSkeleton().size());
   for (const auto& edge : sk) {  // 1-based: COCO's convention

@@ -8,6 +8,7 @@
 #include <QMenu>
 #include <QRegularExpression>
 #include <QSettings>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -699,6 +700,24 @@ void LabellingWidgetTest::screenshotsOfARealPhoto() {
   const auto next = truth.keypoints[order[8]].pos;
   QTest::mouseMove(c, c->toWidget(QPointF(next.x - 4, next.y + 3)).toPoint());
   shot(w.get(), "labelling_half_placed.png");
+  // The finger width by two clicks across the middle finger's PIP, and the image's details.
+  {
+    const int mpip = fj::core::keypointIndex(fj::core::Finger::Middle, fj::core::JointKind::Pip);
+    const auto pip = truth.keypoints[mpip].pos;
+    const double half = *truth.finger_width_px / 2;
+    const int current = w->currentPoint();
+    action(*w, "measure_width")->trigger();
+    click(*w, {pip.x - half, pip.y});
+    click(*w, {pip.x + half, pip.y});
+    QVERIFY(std::abs(*w->labels(row).finger_width_px - 2 * half) < 1.5);
+    w->setCurrentPoint(current);
+    auto* tabs = w->findChild<QTabWidget*>("labelling.tabs");
+    QVERIFY(tabs);
+    tabs->setCurrentIndex(1);
+    QTest::mouseMove(c, QPoint(c->width() - 30, 30));
+    shot(w.get(), "labelling_image_details.png");
+    tabs->setCurrentIndex(0);
+  }
   // Pre-filled suggestions on another photo.
   for (int r = 0; r < w->imageCount(); ++r)
     if (w->labels(r).file_name == to_prefill) w->setCurrentImage(r);

@@ -2,6 +2,7 @@
 # the fingerjoint application embeds as a mode; Qt 6 Widgets and Concurrent on top of core and io.
 set(CMAKE_AUTOMOC ON)
 add_library(fj_labelling
+  compare_controller.cpp
   compare_panel.cpp
   detector_runner.cpp
   help_overlay.cpp
@@ -9,6 +10,7 @@ add_library(fj_labelling
   image_list_model.cpp
   label_canvas.cpp
   label_document.cpp
+  label_edits.cpp
   labelling_actions.cpp
   labelling_prompts.cpp
   labelling_widget.cpp

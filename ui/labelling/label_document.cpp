@@ -86,25 +86,6 @@ bool sameSuggestions(const Suggestions& a, const Suggestions& b) {
 
 }  // namespace
 
-int suggestionCount(const Suggestions& s) {
-  return static_cast<int>(
-      std::count_if(s.begin(), s.end(), [](const auto& o) { return o.has_value(); }));
-}
-
-int decidedCount(const core::ImageLabels& labels, PointSet set) {
-  int n = 0;
-  for (int k : guidedOrder(set))
-    if (labels.keypoints[k].labelled() || labels.absent[k]) ++n;
-  return n;
-}
-
-ImageStatus statusOf(const core::ImageLabels& labels, PointSet set) {
-  const int n = decidedCount(labels, set);
-  if (n == pointSetSize(set)) return ImageStatus::Done;
-  if (n == 0 && labels.labelledCount() == 0) return ImageStatus::NotStarted;
-  return ImageStatus::Partial;
-}
-
 // One edit of one image: its whole state before and after. Small (a few KB), simple to undo,
 // and it cannot get out of step with the data whatever the edit was.
 class ImageEditCommand : public QUndoCommand {

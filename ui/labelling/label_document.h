@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "io/coco.h"
+#include "labelling/label_edits.h"
 #include "labelling/skeleton_template.h"
 
 class QUndoStack;
@@ -29,26 +30,6 @@ class LabellingPrompts;
 }
 
 namespace fj::ui::labelling {
-
-// A detector's proposal for one point, shown until it is accepted, moved or cleared. In memory
-// only: it is never written to the labels file.
-struct Suggestion {
-  cv::Point2d pos{0.0, 0.0};  // image px
-  float confidence = 0.f;
-};
-using Suggestions = std::array<std::optional<Suggestion>, core::kHandKeypointCount>;
-int suggestionCount(const Suggestions& s);
-
-// Everything an edit of one image changes.
-struct ImageState {
-  core::ImageLabels labels;
-  Suggestions suggestions{};
-};
-
-enum class ImageStatus { NotStarted, Partial, Done };
-// Done when every point of `set` is labelled or marked absent; not started when none is.
-ImageStatus statusOf(const core::ImageLabels& labels, PointSet set);
-int decidedCount(const core::ImageLabels& labels, PointSet set);
 
 class LabelDocument : public QObject {
   Q_OBJECT

@@ -28,6 +28,7 @@
 #include "detector/errors.h"
 #include "detector/image_io.h"
 #include "io/label_compare.h"
+#include "labelling/compare_controller.h"
 #include "labelling/compare_panel.h"
 #include "labelling/detector_runner.h"
 #include "labelling/help_overlay.h"
@@ -35,6 +36,7 @@
 #include "labelling/image_list_model.h"
 #include "labelling/label_canvas.h"
 #include "labelling/label_document.h"
+#include "labelling/label_edits.h"
 #include "labelling/labelling_actions.h"
 #include "labelling/labelling_prompts.h"
 #include "labelling/labelling_settings_keys.h"
@@ -134,6 +136,7 @@ class LabellingWidget::Private : public QObject {
   PointList* points;
   MetadataPanel* metadata;
   ComparePanel* compare;
+  CompareController* comparer;
   QSlider* brightness;
   QSlider* contrast;
   QSplitter* splitter;
@@ -145,9 +148,6 @@ class LabellingWidget::Private : public QObject {
   QHash<QString, int> prefill_jobs;  // file name -> job id (pre-fill requested)
   QHash<QString, int> compare_jobs;  // file name -> job id (detector comparison requested)
   QHash<QString, core::DetectionResult> detections;  // cache per file name
-  std::optional<core::CocoDataset> other;            // the second labels file
-  QString other_path;
-  std::optional<core::LabelComparison> report;
   QPointF cursor_px;
   bool cursor_inside = false;
   bool loading = false;
@@ -238,18 +238,7 @@ class LabellingWidget::Private : public QObject {
                    const QString& problem);
   void applySuggestions(int row_of, const core::DetectionResult& r, const QString& problem);
   void updateComparison();
-  // The other labelling reduced to the points of the set and those labelled here (the detector
-  // always gives DIPs, a second annotator may have used the full set).
-  core::ImageLabels relevant(core::ImageLabels other) const {
-    const core::ImageLabels here = state().labels;
-    for (int k = 0; k < core::kHandKeypointCount; ++k)
-      if (!inPointSet(pointSet(), k) && !here.keypoints[k].labelled())
-        other.keypoints[k].visibility = 0;
-    return other;
-  }
-  void computeReport();
-  void chooseOtherFile();
-  void saveReport();
+  void startCompareDetection();
   void openFolderDialog();
   void openLabelsDialog();
   void newLabelsDialog();
@@ -482,6 +471,8 @@ void LabellingWidget::Private::build() {
   tabs->addTab(points_page, tr("Points"));
   tabs->addTab(metadata, tr("Image"));
   tabs->addTab(compare, tr("Compare"));
+  comparer = new CompareController(doc, compare, canvas, q, q);
+  comparer->setPrompts(prompts.get());
 
   splitter = new QSplitter(Qt::Horizontal, q);
   splitter->addWidget(left);
@@ -620,7 +611,7 @@ void LabellingWidget::Private::connectActions() {
   });
   QObject::connect(actions.compare, &QAction::toggled, this, [this](bool v) {
     if (v) tabs->setCurrentWidget(compare);
-    updateComparison();
+    comparer->setActive(v);
   });
   on(actions.reset_display, [this] {
     brightness->setValue(0);
@@ -635,8 +626,6 @@ void LabellingWidget::Private::connectActions() {
     detections.clear();
     prefill_jobs.clear();
     compare_jobs.clear();
-    report.reset();
-    compare->setReport(std::nullopt, {});
     const int first = doc->rowCount() > 0 ? 0 : -1;
     // Start at the first image that is not done: where the annotator left off.
     int start = first;
@@ -775,14 +764,11 @@ void LabellingWidget::Private::connectActions() {
   QObject::connect(metadata, &MetadataPanel::copyFromPreviousRequested, this,
                    [this] { copyPrevious(); });
   QObject::connect(metadata, &MetadataPanel::editingDone, this, [this] { canvas->setFocus(); });
-  QObject::connect(compare, &ComparePanel::sourceChanged, this, [this] {
-    if (compare->source() == ComparePanel::Source::LabelsFile && !other) chooseOtherFile();
-    updateComparison();
-  });
-  QObject::connect(compare, &ComparePanel::chooseFileRequested, this,
-                   [this] { chooseOtherFile(); });
-  QObject::connect(compare, &ComparePanel::reportRequested, this, [this] { computeReport(); });
-  QObject::connect(compare, &ComparePanel::saveReportRequested, this, [this] { saveReport(); });
+  QObject::connect(comparer, &CompareController::changed, this, [this] { updateComparison(); });
+  QObject::connect(comparer, &CompareController::detectionWanted, this,
+                   [this] { startCompareDetection(); });
+  QObject::connect(comparer, &CompareController::message, this,
+                   [this](const QString& m) { say(m); });
   QObject::connect(compare, &ComparePanel::pointChosen, this, [this](int k) { setCurrent(k); });
 }
 
@@ -822,18 +808,7 @@ void LabellingWidget::Private::saveSettings() const {
 // ------------------------------------------------------------------------------------ state
 
 int LabellingWidget::Private::nextUndecided(int after) const {
-  if (row < 0) return -1;
-  const ImageState s = state();
-  const auto& order = guidedOrder(pointSet());
-  const int n = static_cast<int>(order.size());
-  int start = 0;
-  for (int i = 0; i < n; ++i)
-    if (order[i] == after) start = i + 1;
-  for (int i = 0; i < n; ++i) {
-    const int k = order[(start + i) % n];
-    if (!s.labels.keypoints[k].labelled() && !s.labels.absent[k]) return k;
-  }
-  return -1;
+  return row < 0 ? -1 : labelling::nextUndecided(state().labels, pointSet(), after);
 }
 
 std::vector<int> LabellingWidget::Private::cycleOrder() const {
@@ -1002,10 +977,7 @@ void LabellingWidget::Private::place(int k, QPointF pos, int visibility) {
   const bool again = state().labels.keypoints[k].labelled();
   edit(
       [&](ImageState& s) {
-        s.labels.keypoints[k].pos = {pos.x(), pos.y()};
-        s.labels.keypoints[k].visibility = visibility == 1 ? 1 : 2;
-        s.labels.absent[k] = false;
-        s.suggestions[k].reset();
+        placePoint(s, k, {pos.x(), pos.y()}, visibility);
       },
       again ? tr("Move %1").arg(pointDisplayName(k)) : tr("Place %1").arg(pointDisplayName(k)));
   const int next = nextUndecided(k);
@@ -1018,8 +990,7 @@ void LabellingWidget::Private::move(int k, QPointF pos, bool nudge) {
   if (!editable() || k < 0) return;
   edit(
       [&](ImageState& s) {
-        s.labels.keypoints[k].pos = {pos.x(), pos.y()};
-        if (!s.labels.keypoints[k].labelled()) s.labels.keypoints[k].visibility = 2;
+        movePoint(s, k, {pos.x(), pos.y()});
       },
       tr("Move %1").arg(pointDisplayName(k)), nudge ? kNudgeMerge + k : -1);
   if (canvas->currentPoint() != k) setCurrent(k);
@@ -1027,56 +998,24 @@ void LabellingWidget::Private::move(int k, QPointF pos, bool nudge) {
 
 void LabellingWidget::Private::acceptSuggestion(int k, std::optional<QPointF> at) {
   if (!editable() || k < 0) return;
-  const ImageState before = state();
-  if (!before.suggestions[k] && !at) return;
-  edit(
-      [&](ImageState& s) {
-        const cv::Point2d p = at ? cv::Point2d(at->x(), at->y()) : s.suggestions[k]->pos;
-        s.labels.keypoints[k].pos = {std::round(p.x * 100) / 100, std::round(p.y * 100) / 100};
-        s.labels.keypoints[k].visibility = 2;
-        s.labels.absent[k] = false;
-        s.suggestions[k].reset();
-      },
-      at ? tr("Place %1 from its suggestion").arg(pointDisplayName(k))
-         : tr("Accept the suggestion for %1").arg(pointDisplayName(k)));
+  const std::optional<cv::Point2d> where =
+      at ? std::optional(cv::Point2d(at->x(), at->y())) : std::nullopt;
+  ImageState s = state();
+  if (!labelling::acceptSuggestion(s, k, where)) return;
+  doc->edit(row, s,
+            at ? tr("Place %1 from its suggestion").arg(pointDisplayName(k))
+               : tr("Accept the suggestion for %1").arg(pointDisplayName(k)));
   // On to the next point that still has a suggestion, else the next to place.
-  const ImageState s = state();
-  for (int step = 1; step <= core::kHandKeypointCount; ++step) {
-    const auto order = guidedOrder(pointSet());
-    int i = 0;
-    for (std::size_t j = 0; j < order.size(); ++j)
-      if (order[j] == k) i = static_cast<int>(j);
-    const int next = order[(i + step) % order.size()];
-    if (s.suggestions[next] && !s.labels.keypoints[next].labelled()) {
-      setCurrent(next);
-      return;
-    }
-    if (step >= static_cast<int>(order.size())) break;
-  }
-  setCurrent(nextUndecided(k));
+  const int next = nextSuggested(state(), pointSet(), k);
+  setCurrent(next >= 0 ? next : nextUndecided(k));
 }
 
 void LabellingWidget::Private::acceptAll() {
   if (!editable()) return;
-  int n = 0;
-  const ImageState before = state();
-  for (int k = 0; k < core::kHandKeypointCount; ++k)
-    if (before.suggestions[k] && !before.labels.keypoints[k].labelled() && !before.labels.absent[k])
-      ++n;
+  ImageState s = state();
+  const int n = acceptAllSuggestions(s);
   if (n == 0) return;
-  edit(
-      [&](ImageState& s) {
-        for (int k = 0; k < core::kHandKeypointCount; ++k) {
-          if (!s.suggestions[k]) continue;
-          if (!s.labels.keypoints[k].labelled() && !s.labels.absent[k]) {
-            const cv::Point2d p = s.suggestions[k]->pos;
-            s.labels.keypoints[k].pos = {std::round(p.x * 100) / 100, std::round(p.y * 100) / 100};
-            s.labels.keypoints[k].visibility = 2;
-          }
-          s.suggestions[k].reset();
-        }
-      },
-      tr("Accept %n suggestion(s)", "", n));
+  doc->edit(row, s, tr("Accept %n suggestion(s)", "", n));
   setCurrent(firstUndecided());
   say(tr("%n suggestion(s) accepted: drag any point that is off, then N for the next image", "",
          n));
@@ -1092,12 +1031,8 @@ void LabellingWidget::Private::deletePoint() {
   if (!editable() || k < 0) return;
   const core::ImageLabels l = state().labels;
   if (!l.keypoints[k].labelled() && !l.absent[k]) return;
-  edit(
-      [&](ImageState& s) {
-        s.labels.keypoints[k] = {};
-        s.labels.absent[k] = false;
-      },
-      tr("Delete %1").arg(pointDisplayName(k)));
+  edit([&](ImageState& s) { labelling::deletePoint(s, k); },
+       tr("Delete %1").arg(pointDisplayName(k)));
   setCurrent(k);
 }
 
@@ -1121,15 +1056,9 @@ void LabellingWidget::Private::markAbsent() {
   const int k = canvas->currentPoint();
   if (!editable() || k < 0) return;
   const bool was = state().labels.absent[k];
-  edit(
-      [&](ImageState& s) {
-        s.labels.keypoints[k] = {};
-        s.labels.absent[k] = !was;
-        s.suggestions[k].reset();
-        s.labels.has_annotation = true;
-      },
-      was ? tr("%1 no longer absent").arg(pointDisplayName(k))
-          : tr("Mark %1 absent").arg(pointDisplayName(k)));
+  edit([&](ImageState& s) { toggleAbsent(s, k); },
+       was ? tr("%1 no longer absent").arg(pointDisplayName(k))
+           : tr("Mark %1 absent").arg(pointDisplayName(k)));
   setCurrent(was ? k : nextUndecided(k));
 }
 
@@ -1137,30 +1066,21 @@ void LabellingWidget::Private::moveHand(QPointF delta) {
   if (!editable()) return;
   edit(
       [&](ImageState& s) {
-        for (auto& p : s.labels.keypoints) {
-          if (!p.labelled()) continue;
-          p.pos.x = std::round(std::clamp(p.pos.x + delta.x(), -0.5, image.cols - 0.5) * 100) / 100;
-          p.pos.y = std::round(std::clamp(p.pos.y + delta.y(), -0.5, image.rows - 0.5) * 100) / 100;
-        }
+        labelling::moveHand(s, {delta.x(), delta.y()}, image.size());
       },
       tr("Move the whole hand"));
 }
 
 void LabellingWidget::Private::setWidth(QPointF a, QPointF b) {
   canvas->setMode(LabelCanvas::Mode::Place);
-  const double w = std::round(std::hypot(b.x() - a.x(), b.y() - a.y()) * 100) / 100;
-  if (w < 1.0) {
+  if (std::hypot(b.x() - a.x(), b.y() - a.y()) < 1.0) {
     say(tr("The two clicks are too close: measure the finger width again (W)"));
     return;
   }
+  double w = 0;
   edit(
       [&](ImageState& s) {
-        s.labels.finger_width_px = w;
-        s.labels.finger_width_line =
-            std::array<cv::Point2d, 2>{cv::Point2d(a.x(), a.y()), cv::Point2d(b.x(), b.y())};
-        // Files made by the project's scripts repeat the width in the annotation.
-        if (s.labels.extra_annotation.contains("finger_width_px"))
-          s.labels.extra_annotation["finger_width_px"] = w;
+        w = setFingerWidth(s, {a.x(), a.y()}, {b.x(), b.y()});
       },
       tr("Measure finger width"));
   say(tr("Finger width %1 px").arg(w, 0, 'f', 1));
@@ -1279,26 +1199,12 @@ void LabellingWidget::Private::applySuggestions(int target, const core::Detectio
     return;
   }
   ImageState s = doc->state(target);
-  int n = 0;
-  Suggestions sugg{};
-  const core::ImageLabels det = core::labelsFromDetection(r, s.labels);
-  for (int k : guidedOrder(doc->pointSet())) {
-    if (!det.keypoints[k].labelled() || s.labels.keypoints[k].labelled() || s.labels.absent[k])
-      continue;
-    float conf = 1.f;
-    core::JointKind kind{};
-    if (jointKindOf(k, &kind)) conf = r.fingers[fingerOf(k)].joint(kind).confidence;
-    sugg[k] = Suggestion{det.keypoints[k].pos, conf};
-    ++n;
-  }
+  s.suggestions = suggestionsFromDetection(r, s.labels, doc->pointSet());
+  const int n = labelling::suggestionCount(s.suggestions);
   if (n == 0) {
     say(tr("Nothing to suggest: every point the detector found is already placed"));
     return;
   }
-  s.suggestions = sugg;
-  if (!s.labels.hand && r.hand != core::Handedness::Unknown)
-    s.labels.hand = std::string(core::toString(r.hand));
-  s.labels.has_annotation = s.labels.has_annotation || s.labels.labelledCount() > 0;
   doc->edit(target, s, tr("Pre-fill from the detector"));
   QString text = tr("%n suggestion(s) from the detector on %1: Return accepts all, A the current "
                     "one; drag one to move it, Shift+Del clears them",
@@ -1315,111 +1221,15 @@ void LabellingWidget::Private::applySuggestions(int target, const core::Detectio
 }
 
 void LabellingWidget::Private::updateComparison() {
-  if (!actions.compare->isChecked() || row < 0) {
-    canvas->setComparison(std::nullopt);
-    if (row < 0) compare->setImageComparison(std::nullopt, {});
-    return;
-  }
-  const ImageState s = state();
   const QString name = doc->fileName(row);
-  if (compare->source() == ComparePanel::Source::Detector) {
-    if (detections.contains(name)) {
-      const core::DetectionResult& r = detections[name];
-      const auto c =
-          core::compareImages(s.labels, relevant(core::labelsFromDetection(r, s.labels)));
-      canvas->setComparison(c);
-      QString status = tr("Crosses: the detector (%1). Lines: from each label to the detector's "
-                          "point, green < 0.25 FW, amber < 0.5 FW, red beyond.")
-                           .arg(QString::fromStdString(std::string(core::toString(r.status))));
-      if (c.finger_width_px <= 0) status += tr(" No finger width: errors in px only.");
-      compare->setImageComparison(c, status);
-    } else if (image_ok) {
-      canvas->setComparison(std::nullopt);
-      compare->setImageComparison(std::nullopt, tr("Running the detector…"));
-      if (!compare_jobs.contains(name)) {
-        const QString bg = doc->backgroundPath(row);
-        compare_jobs[name] = runner->start(name, image, bg);
-      }
-    }
-    return;
-  }
-  if (!other) {
-    canvas->setComparison(std::nullopt);
-    compare->setImageComparison(std::nullopt, tr("Choose a second labels file."));
-    return;
-  }
-  const core::ImageLabels* b = other->find(name.toStdString());
-  if (!b)  // the same photo under another extension or folder ("a.jpg" against "images/a.png")
-    for (const auto& im : other->images)
-      if (QFileInfo(QString::fromStdString(im.file_name)).completeBaseName() ==
-          QFileInfo(name).completeBaseName())
-        b = &im;
-  if (!b) {
-    canvas->setComparison(std::nullopt);
-    compare->setImageComparison(std::nullopt,
-                                tr("%1 is not in %2").arg(name, QFileInfo(other_path).fileName()));
-    return;
-  }
-  const auto c = core::compareImages(s.labels, relevant(*b));
-  canvas->setComparison(c);
-  compare->setImageComparison(
-      c, tr("Crosses: %1. Lines: from each label here to B's point, green < 0.25 FW, amber "
-            "< 0.5 FW, red beyond.")
-             .arg(QFileInfo(other_path).fileName()));
+  const auto it = detections.constFind(name);
+  comparer->update(image_ok ? row : -1, pointSet(), it == detections.constEnd() ? nullptr : &*it);
 }
 
-void LabellingWidget::Private::chooseOtherFile() {
-  const QString file =
-      prompts->openFile(q, tr("Second Labels File"), doc->rootDir(), tr("COCO keypoints (*.json)"));
-  if (file.isEmpty()) {
-    if (!other) compare->setSource(ComparePanel::Source::Detector);
-    return;
-  }
-  try {
-    other = core::loadLabelsOrDetections(QFile::encodeName(file).toStdString());
-    other_path = file;
-    compare->setOtherFile(file);
-    report.reset();
-    compare->setReport(std::nullopt, {});
-  } catch (const core::Error& e) {
-    prompts->error(q, tr("Cannot Compare"),
-                   tr("%1 cannot be read:\n\n%2")
-                       .arg(QDir::toNativeSeparators(file), QString::fromStdString(e.what())));
-    if (!other) compare->setSource(ComparePanel::Source::Detector);
-    return;
-  }
-  updateComparison();
-}
-
-void LabellingWidget::Private::computeReport() {
-  if (!other) {
-    chooseOtherFile();
-    if (!other) return;
-  }
-  report = core::compareLabels(doc->dataset(), *other);
-  compare->setReport(
-      report, tr("%1 (A) against %2 (B): %n image(s) in both.", "", int(report->images.size()))
-                  .arg(QFileInfo(doc->labelsPath()).fileName(), QFileInfo(other_path).fileName()));
-}
-
-void LabellingWidget::Private::saveReport() {
-  if (!report) return;
-  const QString file =
-      prompts->saveFile(q, tr("Save the Report"),
-                        QDir(doc->rootDir()).filePath("compare-labels.json"), tr("JSON (*.json)"));
-  if (file.isEmpty()) return;
-  const std::string text =
-      core::comparisonToJson(*report, doc->labelsPath().toStdString(), other_path.toStdString())
-          .dump(2) +
-      "\n";
-  QSaveFile f(file);
-  if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) < 0 ||
-      !f.commit()) {
-    prompts->error(q, tr("Report Not Saved"),
-                   tr("%1 could not be written: %2").arg(file, f.errorString()));
-    return;
-  }
-  say(tr("Report saved to %1").arg(QDir::toNativeSeparators(file)));
+void LabellingWidget::Private::startCompareDetection() {
+  const QString name = doc->fileName(row);
+  if (!image_ok || compare_jobs.contains(name)) return;
+  compare_jobs[name] = runner->start(name, image, doc->backgroundPath(row));
 }
 
 void LabellingWidget::Private::openFolderDialog() {
@@ -1549,9 +1359,7 @@ LabellingWidget::~LabellingWidget() {
 
 bool LabellingWidget::openDataset(const QString& path, const QString& labels_file) {
   if (!d->doc->maybeClose()) return false;
-  d->other.reset();
-  d->other_path.clear();
-  d->compare->setOtherFile({});
+  d->comparer->reset();
   if (!d->doc->open(path, labels_file)) return false;
   QSettings().setValue(keys::kLabellingLastFolder, d->doc->rootDir());
   emit statusMessage(tr("%n image(s) in %1", "", d->doc->rowCount())
@@ -1603,6 +1411,7 @@ void LabellingWidget::setPrompts(std::unique_ptr<LabellingPrompts> prompts) {
   if (!prompts) return;
   d->prompts = std::move(prompts);
   d->doc->setPrompts(d->prompts.get());
+  d->comparer->setPrompts(d->prompts.get());
 }
 
 int LabellingWidget::imageCount() const {
