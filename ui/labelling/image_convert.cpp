@@ -45,4 +45,23 @@ QImage adjustBrightnessContrast(const QImage& image, int brightness, int contras
   return out;
 }
 
+std::vector<QImage> halfScalePyramid(const QImage& image) {
+  std::vector<QImage> levels;
+  if (image.format() != QImage::Format_RGB888 && image.format() != QImage::Format_Grayscale8)
+    return levels;
+  const int type = image.format() == QImage::Format_RGB888 ? CV_8UC3 : CV_8UC1;
+  QImage prev = image;
+  while (prev.width() > 512 && prev.height() > 512) {
+    const cv::Mat src(prev.height(), prev.width(), type, const_cast<uchar*>(prev.constBits()),
+                      static_cast<std::size_t>(prev.bytesPerLine()));
+    QImage next(prev.width() / 2, prev.height() / 2, prev.format());
+    cv::Mat dst(next.height(), next.width(), type, next.bits(),
+                static_cast<std::size_t>(next.bytesPerLine()));
+    cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
+    levels.push_back(next);
+    prev = next;
+  }
+  return levels;
+}
+
 }  // namespace fj::ui::labelling

@@ -64,6 +64,7 @@ enum class Drag {
 struct LabelCanvas::Private {
   LabelCanvas* q;
   QImage image, display;
+  std::vector<QImage> pyramid;  // display at 1/2, 1/4, ...: zoomed out views of large frames
   QString problem, empty_text;
   core::ImageLabels labels;
   Suggestions suggestions{};
@@ -153,7 +154,10 @@ struct LabelCanvas::Private {
     return best;
   }
 
-  void refreshDisplay() { display = adjustBrightnessContrast(image, brightness, contrast); }
+  void refreshDisplay() {
+    display = adjustBrightnessContrast(image, brightness, contrast);
+    pyramid = halfScalePyramid(display);
+  }
 
   void fitView() {
     if (image.isNull()) return;
@@ -701,12 +705,20 @@ void LabelCanvas::paintEvent(QPaintEvent*) {
     d->drawMessage(p);
     return;
   }
+  // Zoomed out, draw from the pyramid level nearest above the zoom: little left to scale.
+  const QImage* source = &d->display;
+  double level_scale = 1.0;
+  for (const QImage& level : d->pyramid) {
+    if (d->scale > level_scale / 2.0) break;
+    source = &level;
+    level_scale /= 2.0;
+  }
   QTransform t;
   t.translate(d->offset.x(), d->offset.y());
   t.scale(d->scale, d->scale);
   p.setTransform(t);
   p.setRenderHint(QPainter::SmoothPixmapTransform, d->scale < 2.0);
-  p.drawImage(QPointF(0, 0), d->display);
+  p.drawImage(QRectF(0, 0, d->image.width(), d->image.height()), *source);
   p.resetTransform();
   // A thin frame around the image so that a white table does not melt into the window.
   p.setPen(QPen(QColor(0, 0, 0, 120), 1.0));
