@@ -11,6 +11,7 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTreeView>
 #include <QUndoStack>
 #include <cmath>
 #include <memory>
@@ -284,6 +285,35 @@ class LabellingWidgetTest : public QObject {
     // The help overlay lists the keys.
     action(*w, "help")->trigger();
     QVERIFY(action(*w, "help")->isChecked());
+  }
+
+  void filtersKeepTheImageOnScreenAndNavigate() {
+    makeFolder(3);
+    ScriptedPrompts* prompts = nullptr;
+    auto w = makeWidget(&prompts);
+    QVERIFY(w->openDataset(dir_));
+    setPointSet(*w, PointSet::Project15);
+    auto* filter = w->findChild<QComboBox*>("labelling.filter");
+    QVERIFY(filter);
+    filter->setCurrentIndex(filter->findText("Unfinished"));
+    auto* list = w->findChild<QTreeView*>("labelling.imageList");
+    QVERIFY(list);
+    QCOMPARE(list->model()->rowCount(), 3);
+    for (int i = 0; i < 15; ++i) click(*w, gridPoint(i));
+    QCOMPARE(w->currentPoint(), -1);
+    // Done, yet still listed while on screen: finishing an image never makes it jump away.
+    QCOMPARE(list->model()->rowCount(), 3);
+    QCOMPARE(w->currentImage(), 0);
+    action(*w, "next_unfinished")->trigger();
+    QCOMPARE(w->currentImage(), 1);
+    QCOMPARE(list->model()->rowCount(), 2);  // the done image has left the list
+    action(*w, "next_image")->trigger();
+    QCOMPARE(w->currentImage(), 2);
+    action(*w, "next_unfinished")->trigger();  // wraps round to the first unfinished one
+    QCOMPARE(w->currentImage(), 1);
+    // Reopening starts where the annotator left off: the first image not done.
+    QVERIFY(w->openDataset(dir_));
+    QCOMPARE(w->currentImage(), 1);
   }
 
   void dragMovesOnePointOnly() {

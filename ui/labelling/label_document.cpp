@@ -251,6 +251,10 @@ bool LabelDocument::open(const QString& path, const QString& labels) {
   }
   rebuildEntries(files);
   emit opened();
+  if (foreign_)
+    emit message(tr("%1 was written by another tool: it is read as it is, and you are asked before "
+                    "FingerJoint first saves into it (fields it does not know are kept)")
+                     .arg(QFileInfo(labels_path_).fileName()));
   return true;
 }
 
