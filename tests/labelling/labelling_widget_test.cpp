@@ -282,6 +282,8 @@ class LabellingWidgetTest : public QObject {
       for (QAction* a : m->actions())
         if (!a->isSeparator()) ++in_menus;
     QVERIFY(in_menus >= 40);
+    QVERIFY(w->actionsOf(LabellingWidget::ActionGroup::Go).contains(action(*w, "next_unfinished")));
+    QCOMPARE(w->menus().size(), 5);
     // The help overlay lists the keys.
     action(*w, "help")->trigger();
     QVERIFY(action(*w, "help")->isChecked());

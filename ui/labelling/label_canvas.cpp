@@ -200,7 +200,24 @@ struct LabelCanvas::Private {
   void drawCursorLabel(QPainter& p) const;
   void drawMagnifier(QPainter& p) const;
   void drawMessage(QPainter& p) const;
+  void drawReticle(QPainter& p) const;
 };
+
+void LabelCanvas::Private::drawReticle(QPainter& p) const {
+  // A fine cross with a gap: the exact spot stays visible under it.
+  p.setRenderHint(QPainter::Antialiasing, false);
+  const QPointF c = mouse;
+  const double gap = 3, len = 11;
+  for (const auto& [colour, width] :
+       {std::pair{QColor(0, 0, 0, 200), 3.0}, std::pair{QColor(255, 255, 255, 240), 1.0}}) {
+    p.setPen(QPen(colour, width, Qt::SolidLine, Qt::FlatCap));
+    p.drawLine(QPointF(c.x() - len, c.y()), QPointF(c.x() - gap, c.y()));
+    p.drawLine(QPointF(c.x() + gap, c.y()), QPointF(c.x() + len, c.y()));
+    p.drawLine(QPointF(c.x(), c.y() - len), QPointF(c.x(), c.y() - gap));
+    p.drawLine(QPointF(c.x(), c.y() + gap), QPointF(c.x(), c.y() + len));
+  }
+  p.setRenderHint(QPainter::Antialiasing, true);
+}
 
 void LabelCanvas::Private::drawMessage(QPainter& p) const {
   if (message.isEmpty()) return;
@@ -733,8 +750,10 @@ void LabelCanvas::paintEvent(QPaintEvent*) {
                         d->drag == Drag::Suggestion || d->drag == Drag::Hand;
   if (d->mouse_inside && d->magnifier && d->overImage(d->toImage(d->mouse)) && d->drag != Drag::Pan)
     d->drawMagnifier(p);
-  if (d->mouse_inside && !dragging && d->hover < 0 && d->overImage(d->toImage(d->mouse)))
+  if (d->mouse_inside && !dragging && d->hover < 0 && d->overImage(d->toImage(d->mouse))) {
+    d->drawReticle(p);
     d->drawCursorLabel(p);
+  }
   d->drawMessage(p);
 }
 
@@ -818,7 +837,9 @@ void LabelCanvas::mouseMoveEvent(QMouseEvent* event) {
       const auto hit = d->hitTest(event->position());
       d->hover = d->mode == Mode::Place ? hit.k : -1;
       d->hover_suggestion = hit.suggestion;
-      setCursor(d->hover >= 0 ? Qt::OpenHandCursor : Qt::CrossCursor);
+      // Over the image the canvas draws its own fine reticle instead of the system cursor.
+      setCursor(d->hover >= 0 ? Qt::OpenHandCursor
+                              : (d->overImage(ip) ? Qt::BlankCursor : Qt::CrossCursor));
       break;
     }
   }
@@ -830,7 +851,7 @@ void LabelCanvas::mouseReleaseEvent(QMouseEvent* event) {
   const Drag drag = d->drag;
   const int k = d->drag_k;
   d->drag = Drag::None;
-  setCursor(d->hover >= 0 ? Qt::OpenHandCursor : Qt::CrossCursor);
+  setCursor(d->hover >= 0 ? Qt::OpenHandCursor : Qt::BlankCursor);
   const QPointF ip = d->rounded(d->toImage(event->position()));
   switch (drag) {
     case Drag::PendingPoint:

@@ -1375,6 +1375,10 @@ QString LabellingWidget::labelsFile() const {
   return d->doc->labelsPath();
 }
 
+QList<QAction*> LabellingWidget::actionsOf(ActionGroup group) const {
+  return d->menus.at(static_cast<int>(group))->actions();
+}
+
 QList<QMenu*> LabellingWidget::menus() const {
   return d->menus;
 }

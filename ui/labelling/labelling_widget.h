@@ -19,6 +19,7 @@
 #include "detector/detector_options.h"
 #include "io/coco.h"
 
+class QAction;
 class QMenu;
 class QToolBar;
 class QUndoStack;
@@ -45,7 +46,12 @@ class LabellingWidget : public QWidget {
   QString labelsFile() const;  // empty while no labels file is chosen
 
   // --- For the host window
-  // Menus "Labels", "Edit", "Point", "Go", "View" (owned by this widget).
+  // Every action is also in QWidget::actions() (object names "labelling.*"); their shortcuts work
+  // while the focus is inside this widget.
+  enum class ActionGroup { Labels, Edit, Point, Go, View };
+  // One group's actions in menu order, separators included (as separator actions).
+  QList<QAction*> actionsOf(ActionGroup group) const;
+  // The same groups as ready menus "Labels", "Edit", "Point", "Go", "View" (owned by this widget).
   QList<QMenu*> menus() const;
   // The toolbar shown at the top of this widget; a host may move it into its own toolbar area.
   QToolBar* toolBar() const;
