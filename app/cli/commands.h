@@ -21,6 +21,44 @@ struct DetectArgs {
 };
 int runDetect(const DetectArgs& args, std::ostream& err);
 
+// `eval`: runs the detector over a labelled dataset and writes report.json, per_joint.csv,
+// report.md, plots and worst-case overlays (and jitter.csv for a sequence) into report_dir.
+// Exit code 1 when some images were missing or unreadable (listed in the report).
+struct EvalArgs {
+  std::filesystem::path labels;
+  std::optional<std::filesystem::path> images_dir;
+  std::optional<std::filesystem::path> background;
+  std::optional<std::filesystem::path> options_file;
+  bool no_verify = false;
+  std::optional<std::filesystem::path> boxes;
+  std::optional<std::filesystem::path> subjects;
+  std::optional<std::filesystem::path> backgrounds_dir;
+  bool sequence = false;
+  bool no_plots = false;
+  int worst = 10;
+  std::filesystem::path report_dir;
+};
+int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err);
+
+// `synth`: synthetic hands with ground truth (core/synth). Values arrive as the user typed them and
+// are validated by runSynth, which reports a bad one in one line and returns 2.
+struct SynthArgs {
+  std::string count = "1";
+  std::string seed = "1";
+  std::string size = "1024x768";
+  std::string table = "mixed";  // dark, light or mixed
+  bool stereo = false;
+  bool sequence = false;
+  std::string motion_blur = "0";  // probability per frame
+  std::string noise = "2";        // sensor noise sigma, grey levels
+  std::string touching = "0.15";  // probability per neighbouring pair of long fingers
+  std::string partial = "0";      // probability of a hand partly outside the view
+  std::string boards = "12";      // stereo: calibration board pairs
+  bool charuco = false;           // stereo: also ChArUco board pairs
+  std::filesystem::path out = "synth";
+};
+int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err);
+
 // compare-labels A B: per-joint disagreement of two labels files (COCO, or the JSON of detect).
 struct CompareLabelsArgs {
   std::filesystem::path a, b;
