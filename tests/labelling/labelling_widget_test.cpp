@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFile>
 #include <QMenu>
+#include <QMenuBar>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QTabWidget>
@@ -27,6 +28,7 @@
 #include "labelling/label_canvas.h"
 #include "labelling/labelling_prompts.h"
 #include "labelling/labelling_widget.h"
+#include "labelling/labelling_window.h"
 #include "labelling/skeleton_template.h"
 
 using fj::ui::LabellingPrompts;
@@ -663,6 +665,38 @@ class LabellingWidgetTest : public QObject {
     QCOMPARE(w->suggestionCount(), 0);
     QCOMPARE(w->labels(0).labelledCount(), 2);
     QVERIFY(prompts->errors.isEmpty());
+  }
+
+  void worksInsideAMainWindow() {
+    makeFolder(1);
+    writeAll(labelsFile(), "not json at all");  // refused: changes stay unsaved until asked
+    fj::ui::LabellingWindow window;
+    auto p = std::make_unique<ScriptedPrompts>();
+    ScriptedPrompts* prompts = p.get();
+    window.labelling()->setPrompts(std::move(p));
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCOMPARE(window.menuBar()->actions().size(), 5);
+    QVERIFY(window.labelling()->openDataset(dir_));
+    QVERIFY(window.windowTitle().contains("a.png"));
+    QApplication::setActiveWindow(&window);
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    LabellingWidget& w = *window.labelling();
+    w.canvas()->setFocus();
+    QTest::keyClick(w.canvas(), Qt::Key_2);  // the keys work inside the host window
+    QCOMPARE(w.currentPoint(),
+             fj::core::keypointIndex(fj::core::Finger::Index, fj::core::JointKind::Mcp));
+    click(w, gridPoint(0));
+    QTRY_COMPARE(prompts->save_file_calls, 1);  // where to? cancelled: not saved
+    QVERIFY(!w.isSaved());
+    QVERIFY(window.windowTitle().contains(" *"));  // the title says so
+    prompts->unsaved_answer = LabellingPrompts::Choice::Cancel;
+    QVERIFY(!window.close());  // nothing is lost by closing the window by mistake
+    QVERIFY(window.isVisible());
+    QCOMPARE(prompts->unsaved_questions.size(), 1);
+    prompts->unsaved_answer = LabellingPrompts::Choice::Proceed;  // discard, as the user chose
+    QVERIFY(window.close());
   }
 
   void screenshotsOfARealPhoto();

@@ -14,6 +14,7 @@ add_library(fj_labelling
   labelling_actions.cpp
   labelling_prompts.cpp
   labelling_widget.cpp
+  labelling_window.cpp
   metadata_panel.cpp
   point_list.cpp
   skeleton_template.cpp
