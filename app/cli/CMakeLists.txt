@@ -1,5 +1,6 @@
 # The command implementations are a library so that tests can call them; main.cpp only parses.
 add_library(fj_cli_commands
+  compare_labels_command.cpp
   detect_command.cpp
   eval_command.cpp
   synth_command.cpp
