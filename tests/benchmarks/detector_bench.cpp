@@ -119,7 +119,7 @@ StageInputs traceFrame(const BenchFrame& f) {
   in.lut = core::RateOfChangeLut(in.options.segmentation);
   in.complete = in.trace.tips_gaps.valid;
   if (in.complete)
-    in.joints = core::placeJoints(in.trace.tips_gaps, in.trace.frame, in.options.joints);
+    in.joints = core::placeJoints(in.trace.tips_gaps, in.trace.frame, in.trace.grey, in.options.joints);
   return in;
 }
 
@@ -156,7 +156,7 @@ void BM_Stage(benchmark::State& state, const BenchFrame& f, Stage stage) {
         break;
       }
       case Stage::Joints: {
-        core::JointsResult j = core::placeJoints(in.trace.tips_gaps, in.trace.frame, o.joints);
+        core::JointsResult j = core::placeJoints(in.trace.tips_gaps, in.trace.frame, in.trace.grey, o.joints);
         benchmark::DoNotOptimize(j);
         break;
       }
