@@ -40,11 +40,6 @@ endif()
 add_subdirectory(core)
 add_subdirectory(app)
 add_subdirectory(ui)  # always: fj_charts draws the CLI's evaluation plots; widgets need FJ_BUILD_GUI
-# The labelling tool's Qt library builds whenever Qt 6 Widgets is found, even with FJ_BUILD_GUI=OFF.
-find_package(Qt6 6.4 QUIET COMPONENTS Widgets Concurrent)
-if(Qt6Widgets_FOUND AND Qt6Concurrent_FOUND)
-  add_subdirectory(ui/labelling)
-endif()
 if(FJ_BUILD_TESTS OR FJ_BUILD_BENCHMARKS)
   add_subdirectory(tests)
 endif()

@@ -2,6 +2,9 @@
 # with it, headless); the GUI's widgets only with FJ_BUILD_GUI.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts)
 add_subdirectory(charts)
+# The labelling tool's library builds whenever Qt 6 Widgets is found, even with FJ_BUILD_GUI=OFF.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
+add_subdirectory(labelling)
 if(NOT FJ_BUILD_GUI)
   return()
 endif()
@@ -26,6 +29,6 @@ add_library(fj_ui
   settings_dialog.cpp
 )
 target_include_directories(fj_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fj_ui PUBLIC fj_core fj_stability fj_sources fj_eval fj_charts Qt6::Widgets PRIVATE Qt6::TextToSpeech)
+target_link_libraries(fj_ui PUBLIC fj_core fj_stability fj_sources fj_eval fj_charts fj_labelling Qt6::Widgets PRIVATE Qt6::TextToSpeech)
 target_compile_definitions(fj_ui PRIVATE FJ_VERSION="${PROJECT_VERSION}")
 fj_set_warnings(fj_ui)

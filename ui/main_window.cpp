@@ -23,6 +23,7 @@
 #include "detection_panel.h"
 #include "detector/errors.h"
 #include "evaluation_view.h"
+#include "labelling/labelling_window.h"
 #include "patient_window.h"
 #include "settings_dialog.h"
 #include "settings_keys.h"
@@ -41,6 +42,7 @@ struct MainWindow::Ui {
   std::vector<std::pair<QAction*, bool Layers::*>> layers;
   QDockWidget *panel_dock, *session_dock, *eval_dock;
   QAction* evaluate;
+  QAction* labelling;
 };
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_unique<Ui>()) {
@@ -233,6 +235,8 @@ void MainWindow::buildActions() {
     ui_->eval_dock->show();
     ui_->eval_dock->raise();
   });
+  u.labelling = u.tools->addAction(QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L), this,
+                                   &MainWindow::openLabelling);
 
   u.help = menuBar()->addMenu(QString());
   u.shortcuts = u.help->addAction(QString(), QKeySequence::HelpContents, this, [this] {
@@ -301,6 +305,7 @@ void MainWindow::retranslate() {
   u.tools->setTitle(tr("&Tools"));
   u.settings->setText(tr("&Settings…"));
   u.evaluate->setText(tr("&Evaluate a labelled dataset…"));
+  u.labelling->setText(tr("&Labelling tool…"));
   u.eval_dock->setWindowTitle(tr("Evaluation"));
   u.help->setTitle(tr("&Help"));
   u.shortcuts->setText(tr("&Keyboard shortcuts"));
@@ -313,6 +318,17 @@ void MainWindow::retranslate() {
 void MainWindow::changeEvent(QEvent* e) {
   if (e->type() == QEvent::LanguageChange) retranslate();
   QMainWindow::changeEvent(e);
+}
+
+void MainWindow::openLabelling() {
+  // One labelling window, kept while the application runs (it guards its own unsaved work).
+  if (!labelling_window_) {
+    labelling_window_ = new LabellingWindow(this);
+    labelling_window_->setWindowFlag(Qt::Window);
+  }
+  labelling_window_->show();
+  labelling_window_->raise();
+  labelling_window_->activateWindow();
 }
 
 void MainWindow::addModeDock(QDockWidget* dock, Qt::DockWidgetArea area) {

@@ -18,6 +18,7 @@ namespace fj::ui {
 
 class DetectionPanel;
 class EvaluationView;
+class LabellingWindow;
 class PatientWindow;
 class SettingsDialog;
 
@@ -32,6 +33,7 @@ class MainWindow : public QMainWindow {
   PatientWindow* patientWindow() const { return patient_; }
   DetectionPanel* detectionPanel() const { return panel_; }
   EvaluationView* evaluationView() const { return evaluation_; }
+  LabellingWindow* labellingWindow() const { return labelling_window_; }
   // Adds a dock from another mode (labelling, 3D view, evaluation) to the window and its View menu.
   void addModeDock(QDockWidget* dock, Qt::DockWidgetArea area);
   QMenu* toolsMenu() const { return tools_menu_; }
@@ -45,6 +47,7 @@ class MainWindow : public QMainWindow {
   void startFolderPath(const QString& folder, double fps);
   void captureBackground();
   void openSettings();
+  void openLabelling();  // Tools > Labelling tool
   void newSession();
   void openSession();
   bool saveSession();
@@ -70,6 +73,7 @@ class MainWindow : public QMainWindow {
   LiveView* view_ = nullptr;
   DetectionPanel* panel_ = nullptr;
   EvaluationView* evaluation_ = nullptr;
+  LabellingWindow* labelling_window_ = nullptr;
   PatientWindow* patient_ = nullptr;
   QListWidget* sets_ = nullptr;
   QLabel* ready_label_ = nullptr;

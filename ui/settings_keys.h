@@ -30,4 +30,13 @@ inline constexpr char kStabilityMinFrames[] = "stability/min_frames";
 inline constexpr char kLayers[] = "view/layers";
 inline constexpr char kFirstRunDone[] = "app/first_run_done";
 
+// The labelling tool (ui/labelling).
+inline constexpr char kLabellingLastFolder[] = "labelling/last_folder";
+inline constexpr char kLabellingPointSet[] = "labelling/point_set";  // "project15" or "full21"
+inline constexpr char kLabellingMagnifier[] = "labelling/magnifier";
+inline constexpr char kLabellingPointNames[] = "labelling/point_names";
+inline constexpr char kLabellingAutoPrefill[] = "labelling/auto_prefill";
+inline constexpr char kLabellingSplitter[] = "labelling/splitter_state";
+inline constexpr char kLabellingFilter[] = "labelling/image_filter";
+
 }  // namespace fj::ui::keys

@@ -10,6 +10,8 @@
 #include <QTemporaryDir>
 
 #include "detection_panel.h"
+#include "labelling/labelling_widget.h"
+#include "labelling/labelling_window.h"
 #include "main_window.h"
 #include "patient_window.h"
 
@@ -109,6 +111,24 @@ class MainWindowTest : public QObject {
     other.controller().openSession(dir.filePath(QStringLiteral("s")));
     QCOMPARE(other.controller().session().patient_code, QStringLiteral("T01"));
     QCOMPARE(other.controller().session().stable_sets.size(), 1);
+  }
+
+  void toolsMenuOpensOneLabellingWindow() {
+    ui::MainWindow w;
+    QAction* open = findAction(&w, QStringLiteral("Labelling tool…"));
+    QVERIFY(open);
+    QCOMPARE(open->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+    QVERIFY(!w.labellingWindow());
+    open->trigger();
+    ui::LabellingWindow* first = w.labellingWindow();
+    QVERIFY(first);
+    QVERIFY(first->isVisible());
+    QVERIFY(first->isWindow());
+    QVERIFY(first->labelling());
+    first->hide();
+    open->trigger();
+    QCOMPARE(w.labellingWindow(), first);  // the same window, with its open dataset, comes back
+    QVERIFY(first->isVisible());
   }
 };
 

@@ -39,7 +39,7 @@
 #include "labelling/label_edits.h"
 #include "labelling/labelling_actions.h"
 #include "labelling/labelling_prompts.h"
-#include "labelling/labelling_settings_keys.h"
+#include "settings_keys.h"
 #include "labelling/metadata_panel.h"
 #include "labelling/point_list.h"
 #include "labelling/skeleton_template.h"
