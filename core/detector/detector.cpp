@@ -1,6 +1,7 @@
 #include "detector/detector.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -19,27 +20,35 @@ double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// Robust noise of a frame against a stored table: MAD of the differences in the border band,
-// where the hand rarely is.
-double noiseAgainst(const cv::Mat& small, const cv::Mat& table, double border_fraction) {
+// Per-channel sensor noise of a frame against a stored table, grey levels. The differences of a
+// grid of pixels over the whole frame are histogrammed; their lower quartile belongs to the table
+// even when the hand, a forearm or an object left on the table covers up to three quarters of the
+// frame (the border alone fails when an object lies along an edge). For Gaussian noise the lower
+// quartile of |a - b| is 0.3186 sigma; values are interpolated within the integer bins.
+double noiseAgainst(const cv::Mat& small, const cv::Mat& table) {
   const int w = small.cols, h = small.rows;
-  const int band = std::max(2, static_cast<int>(border_fraction * std::min(w, h)));
-  std::vector<int> diffs;
-  diffs.reserve(4096);
-  const int step = std::max(1, (2 * (w + h) * band) / 4000);
-  for (int y = 0; y < h; y += 1) {
-    const bool row_band = y < band || y >= h - band;
+  const int step = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(w) * h / 4000.0)));
+  std::array<int, 256> hist{};
+  int count = 0;
+  for (int y = step / 2; y < h; y += step) {
     const auto* a = small.ptr<cv::Vec3b>(y);
     const auto* b = table.ptr<cv::Vec3b>(y);
-    for (int x = y % step; x < w; x += step) {
-      if (!row_band && x >= band && x < w - band) continue;
-      for (int c = 0; c < 3; ++c) diffs.push_back(std::abs(a[x][c] - b[x][c]));
-    }
+    for (int x = step / 2; x < w; x += step)
+      for (int c = 0; c < 3; ++c, ++count) ++hist[std::abs(a[x][c] - b[x][c])];
   }
-  if (diffs.empty()) return 2.0;
-  auto mid = diffs.begin() + static_cast<std::ptrdiff_t>(diffs.size() / 2);
-  std::nth_element(diffs.begin(), mid, diffs.end());
-  return std::max(1.0, 1.4826 * *mid);
+  if (count == 0) return 2.0;
+  // Bin v covers [v - 0.5, v + 0.5), bin 0 covers [0, 0.5).
+  const double target = 0.25 * count;
+  double below = 0.0, q = 0.0;
+  for (int v = 0; v < 256; ++v) {
+    if (below + hist[v] >= target) {
+      const double lo = v == 0 ? 0.0 : v - 0.5, width = v == 0 ? 0.5 : 1.0;
+      q = lo + width * (target - below) / std::max(1, hist[v]);
+      break;
+    }
+    below += hist[v];
+  }
+  return std::max(1.0, q / 0.3186);
 }
 
 Keypoint scaled(const Keypoint& k, int scale) {
@@ -110,9 +119,7 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
     t.table.image = background_small_;
     t.table.estimated = false;
     t.table.noise_sigma =
-        background_noise_ > 0.0
-            ? background_noise_
-            : noiseAgainst(t.small, background_small_, options_.segmentation.border_fraction);
+        background_noise_ > 0.0 ? background_noise_ : noiseAgainst(t.small, background_small_);
   } else {
     t.table = estimateTableFromBorder(t.small, options_.segmentation.border_fraction);
   }

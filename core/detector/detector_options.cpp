@@ -79,6 +79,8 @@ const std::vector<ParameterInfo>& table() {
                "proc px", "Gaussian smoothing of the hand contour before the tip search"),
       FJ_PARAM(tips_gaps.min_tip_prominence, "tips_gaps.min_tip_prominence", T::Real, 0.01, 2.0,
                "palm radii", "How far a fingertip must rise above the gaps beside it"),
+      FJ_PARAM(tips_gaps.min_tip_turn_deg, "tips_gaps.min_tip_turn_deg", T::Real, 20.0, 180.0,
+               "deg", "How far the outline must turn around a fingertip cap"),
       FJ_PARAM(tips_gaps.min_tip_distance, "tips_gaps.min_tip_distance", T::Real, 0.5, 5.0,
                "palm radii", "How far from the palm centre a fingertip must lie"),
       FJ_PARAM(tips_gaps.touching_gap_depth, "tips_gaps.touching_gap_depth", T::Real, 0.0, 5.0,

@@ -47,6 +47,7 @@ struct HandFrameOptions {
 struct TipsGapsOptions {
   double contour_smoothing_px = 1.5;  // Gaussian sigma along the contour, proc px
   double min_tip_prominence = 0.04;   // fraction of the palm radius a tip must rise above its gaps
+  double min_tip_turn_deg = 80.0;     // the outline must turn by this much around a fingertip cap
   double min_tip_distance = 1.05;   // fraction of the palm radius a tip lies beyond the palm centre
   double touching_gap_depth = 0.9;  // gaps shallower than this many FW (from the tip chord) are
                                     // treated as touching fingers and extended along the valley

@@ -118,6 +118,108 @@ std::vector<cv::Point2f> traceValley(const cv::Mat& grey, const cv::Mat& mask, c
 
 }  // namespace
 
+// Depth of the deepest outline point between contour indices ka < kb below the chord joining
+// them, and the width of that concavity at half its depth (between its two walls).
+BayShape bayShape(const std::vector<cv::Point2f>& contour, int ka, int kb) {
+  BayShape out;
+  if (kb <= ka + 1) return out;
+  const cv::Point2f a = contour[ka], u = normalized(contour[kb] - a);
+  int deepest = ka;
+  for (int k = ka + 1; k < kb; ++k) {
+    const float h = std::abs(cross(u, contour[k] - a));
+    if (h > out.depth) out.depth = h, deepest = k;
+  }
+  int left = deepest, right = deepest;
+  while (left > ka && std::abs(cross(u, contour[left] - a)) > 0.5f * out.depth) --left;
+  while (right < kb && std::abs(cross(u, contour[right] - a)) > 0.5f * out.depth) ++right;
+  out.width_at_half = static_cast<float>(cv::norm(contour[right] - contour[left]));
+  return out;
+}
+
+// Chooses five of the fingertip candidates (sorted along the contour; a merged pair spans both of
+// its caps) as the hand's tips: the choice that best fits a flat hand. Each chosen candidate gains
+// its cap turning (and pays its prior cost); long fingertips lie well outside the palm; the thumb,
+// at one end, lies well away from the index with a deep web between them; neighbouring long
+// fingertips are at least about a finger width apart; a candidate left out must be explained (a
+// corner of a chosen tip, or a bump near the palm). Costs in units of a half turn. Dynamic
+// programming, O(N^2) per thumb end for N candidates.
+std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
+                                  const std::vector<TipCandidate>& cand, cv::Point2f palm, double R,
+                                  double fw) {
+  const int n = static_cast<int>(cand.size());
+  auto rho = [&](int i) { return cv::norm(cand[i].pos - palm) / R; };
+  auto unary = [&](int i, bool thumb) {
+    const double min_rho = thumb ? 1.05 : 1.5;
+    return -cand[i].turn / CV_PI + cand[i].cost + 2.0 * std::max(0.0, min_rho - rho(i));
+  };
+  // A candidate left out must be explained: a second corner of a chosen neighbouring tip, or a
+  // bump near the palm (at a web, a knuckle); one far out from the palm is a missed fingertip.
+  // Merged pairs are alternatives, not outline features: leaving them out costs nothing.
+  auto leftOut = [&](int m) {
+    if (cand[m].first != cand[m].last) return 0.0;
+    return cand[m].turn / CV_PI * std::clamp((rho(m) - 1.2) / 0.6, 0.0, 1.0);
+  };
+  auto skipped = [&](int i, int j) {  // candidates strictly between chosen i and j
+    double c = 0.0;
+    for (int m = 0; m < n; ++m) {
+      if (cand[m].first <= cand[i].last || cand[m].last >= cand[j].first) continue;
+      const double d =
+          std::min(cv::norm(cand[m].pos - cand[i].pos), cv::norm(cand[m].pos - cand[j].pos)) / fw;
+      if (d > 0.85) c += leftOut(m);
+    }
+    return c;
+  };
+  auto depth = [&](int i, int j) {
+    return bayShape(contour, cand[i].last, cand[j].first).depth / fw;
+  };
+  // The thumb is the end of a long protrusion: the web between it and the index lies deep below
+  // the line joining their tips (a bump at the web has no such depth).
+  auto pair = [&](int i, int j, bool thumb) {
+    if (cand[j].first <= cand[i].last) return 1e18;  // overlapping spans
+    const double s = cv::norm(cand[i].pos - cand[j].pos) / fw;
+    if (thumb)
+      return 4.0 * std::max(0.0, 2.0 - s) + 3.0 * std::max(0.0, 1.2 - depth(i, j)) + skipped(i, j);
+    return 4.0 * std::max(0.0, 0.85 - s) + std::max(0.0, s - 3.5) + skipped(i, j);
+  };
+  auto outsideCost = [&](int i, bool before) {  // candidates beyond a chosen end
+    double c = 0.0;
+    for (int m = 0; m < n; ++m)
+      if (before ? cand[m].last < cand[i].first : cand[m].first > cand[i].last) c += leftOut(m);
+    return c;
+  };
+  double best_cost = 1e18;
+  std::array<int, 5> best{0, 1, 2, 3, 4};
+  for (int thumb_end = 0; thumb_end < 2; ++thumb_end) {
+    auto isThumb = [&](int slot) { return thumb_end == 0 ? slot == 0 : slot == 4; };
+    // cost[i][j]: best cost of choosing j+1 tips, the last being candidate i.
+    std::vector<std::array<double, 5>> cost(static_cast<std::size_t>(n));
+    std::vector<std::array<int, 5>> from(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      cost[i].fill(1e18);
+      cost[i][0] = unary(i, isThumb(0)) + outsideCost(i, true);
+      for (int j = 1; j < 5; ++j)
+        for (int p = 0; p < i; ++p) {
+          if (cost[p][j - 1] >= 1e17) continue;
+          const double c =
+              cost[p][j - 1] + unary(i, isThumb(j)) + pair(p, i, isThumb(j - 1) || isThumb(j));
+          if (c < cost[i][j]) cost[i][j] = c, from[i][j] = p;
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+      if (cost[i][4] >= 1e17) continue;
+      const double c = cost[i][4] + outsideCost(i, false);
+      if (c >= best_cost) continue;
+      best_cost = c;
+      int cur = i;
+      for (int j = 4; j >= 0; --j) {
+        best[j] = cur;
+        if (j > 0) cur = from[cur][j];
+      }
+    }
+  }
+  return best;
+}
+
 Handedness handednessFromThumb(cv::Point2f centre, cv::Point2f finger_direction,
                                cv::Point2f thumb_tip, bool palm_faces_camera) {
   const float c = cross(finger_direction, thumb_tip - centre);
@@ -199,77 +301,71 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
   }
   const double convex_sign =
       signed_area > 0 ? 1.0 : -1.0;  // image y down: positive area is clockwise on screen
+  // Cap turning at k: the largest convex turn of an arc [a, b] with k - half <= a <= k <= b <=
+  // k + half. A shallow notch just beyond a cap (a short finger pressed against a long one, a thumb
+  // lying along the index) turns the tangent back, which an end-to-end difference would subtract.
   std::vector<double> turn(static_cast<std::size_t>(n), -1e9);
-  for (int k = half; k + half < n; ++k) turn[k] = convex_sign * (theta[k + half] - theta[k - half]);
-  const double min_turn = 100.0 * CV_PI / 180.0;
+  std::vector<int> arc_a(static_cast<std::size_t>(n), 0), arc_b(static_cast<std::size_t>(n), 0);
+  for (int k = half; k + half < n; ++k) {
+    double lo = 1e18, hi = -1e18;
+    for (int j = k - half; j <= k; ++j)
+      if (convex_sign * theta[j] < lo) lo = convex_sign * theta[j], arc_a[k] = j;
+    for (int j = k; j <= k + half; ++j)
+      if (convex_sign * theta[j] > hi) hi = convex_sign * theta[j], arc_b[k] = j;
+    turn[k] = hi - lo;
+  }
+  // Local bending at a tenth of a finger: negative inside a notch between two touching tips.
+  const int wl = std::max(2, static_cast<int>(0.08 * R));
+  auto localTurn = [&](int k) {
+    return convex_sign * (theta[std::min(n - 1, k + wl)] - theta[std::max(0, k - wl)]);
+  };
+  const double min_turn = options.min_tip_turn_deg * CV_PI / 180.0;
+  // The finger width before any finger is known, from the palm's inscribed radius.
+  const double fw0 = kFingerWidthPerPalmRadius * R;
   struct Cand {
-    int k;
-    float score;
+    int k;                    // contour index of the apex (of the bay bottom for a merged pair)
+    float score;              // cap turning, rad
+    int first = 0, last = 0;  // contour span of the caps it is made of
+    cv::Point2f pos;          // the tip, proc px
+    double cost = 0.0;        // prior cost of taking two caps as one fingertip (merged pairs)
   };
   std::vector<Cand> cands;
-  for (int k = half; k + half < n; ++k) {
-    if (turn[k] < min_turn || r.excluded[k]) continue;
-    if (cv::norm(r.contour[k] - P) < options.min_tip_distance * R) continue;
-    bool is_max = true;
-    for (int j = k - half; j <= k + half && is_max; ++j)
-      if (turn[j] > turn[k] || (turn[j] == turn[k] && j < k)) is_max = false;
-    if (!is_max) continue;
-    bool near_excluded = false;
-    for (int j = std::max(0, k - clear); j <= std::min(n - 1, k + clear) && !near_excluded; ++j)
-      near_excluded = r.excluded[j] != 0;
-    if (near_excluded) continue;
-    // The apex: within the cap, the point furthest out along the cap's own axis (from the midpoint
-    // of the cap's two ends through its middle).
-    const cv::Point2f mid = 0.5f * (r.contour[k - half] + r.contour[k + half]);
-    const cv::Point2f axis = normalized(r.contour[k] - mid);
-    int apex = k;
-    float best = -1e9f;
-    for (int j = k - half / 2; j <= k + half / 2; ++j) {
-      const float v = dot(r.contour[j] - mid, axis);
-      if (v > best) best = v, apex = j;
+  // A cap: a run of points that see a large convex turn and do not bend the concave way
+  // themselves. Its apex is the point furthest from the chord across the run's arc.
+  for (int k = half; k + half < n;) {
+    if (turn[k] < min_turn || localTurn(k) < 0.0) {
+      ++k;
+      continue;
     }
-    cands.push_back({apex, static_cast<float>(turn[k])});
-  }
-  // A blunt fingertip can show two corners; neighbouring candidates with no concave stretch between
-  // them (no notch to a touching neighbour) are one tip: its apex is the point furthest from the
-  // chord across the combined cap.
-  // One cap from two candidates: its apex is the point furthest from the chord across both.
-  auto mergeCaps = [&](const Cand& first, const Cand& second) {
-    const int a = std::max(0, first.k - half), b = std::min(n - 1, second.k + half);
+    int e = k;
+    double best_turn = turn[k];
+    int a = arc_a[k], b = arc_b[k];
+    while (e + 1 + half < n && turn[e + 1] >= min_turn && localTurn(e + 1) >= 0.0) {
+      ++e;
+      best_turn = std::max(best_turn, turn[e]);
+      a = std::min(a, arc_a[e]);
+      b = std::max(b, arc_b[e]);
+    }
+    const int run_from = k;
+    k = e + 1;
     const cv::Point2f u = normalized(r.contour[b] - r.contour[a]);
-    int apex = first.k;
+    int apex = (run_from + e) / 2;
     float best = -1e9f;
-    for (int j = first.k; j <= second.k; ++j) {
+    for (int j = std::max(a, run_from - half / 2); j <= std::min(b, e + half / 2); ++j) {
       const float h = std::abs(cross(u, r.contour[j] - r.contour[a]));
       if (h > best) best = h, apex = j;
     }
-    return Cand{apex, std::max(first.score, second.score)};
-  };
-  // Finger width: twice the inscribed radius on each candidate's own axis a little way in. A
-  // finger with one free edge gives half its width there; inside fingers pressed together the
-  // radius can be larger, so take a low quantile over the candidates. Tips of two fingers are at
-  // least about a finger width apart even when the fingers touch; two corners of one pale or blunt
-  // fingertip are closer.
-  double w_tip = 0.45 * R;
-  {
-    std::vector<double> ws;
-    for (const Cand& c : cands) {
-      const cv::Point2f a = r.contour[std::max(0, c.k - half)],
-                        b = r.contour[std::min(n - 1, c.k + half)];
-      const cv::Point2f in = normalized(0.5f * (a + b) - r.contour[c.k]);
-      const float chord = static_cast<float>(cv::norm(b - a));
-      std::vector<float> v;
-      for (float t = 0.6f * chord; t <= 1.2f * chord; t += 1.f)
-        v.push_back(sampleBilinear(frame.distance, r.contour[c.k] + t * in));
-      if (v.empty()) continue;
-      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-      if (v[v.size() / 2] > 0.f) ws.push_back(2.0 * v[v.size() / 2]);
-    }
-    if (ws.size() >= 2) {
-      std::sort(ws.begin(), ws.end());
-      w_tip = ws[ws.size() >= 4 ? 1 : 0];
-    }
+    if (r.excluded[apex]) continue;
+    if (cv::norm(r.contour[apex] - P) < options.min_tip_distance * R) continue;
+    bool near_excluded = false;
+    for (int j = std::max(0, apex - clear); j <= std::min(n - 1, apex + clear) && !near_excluded;
+         ++j)
+      near_excluded = r.excluded[j] != 0;
+    if (near_excluded) continue;
+    cands.push_back({apex, static_cast<float>(best_turn), apex, apex, r.contour[apex]});
   }
+  // A blunt fingertip shows two corners with a straight stretch between them (no notch to a
+  // touching neighbour): one tip, whose apex is the point furthest from the chord across both.
   {
     const int w = std::max(2, static_cast<int>(0.08 * R));
     auto concaveBetween = [&](int a, int b) {
@@ -279,41 +375,77 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
       }
       return false;
     };
-    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.k < b.k; });
     std::vector<Cand> merged;
     for (const Cand& c : cands) {
-      const bool close =
-          !merged.empty() && cv::norm(r.contour[c.k] - r.contour[merged.back().k]) < 0.7 * w_tip;
-      if (!merged.empty() && c.k - merged.back().k < 4 * half &&
-          (close || !concaveBetween(merged.back().k, c.k))) {
-        merged.back() = mergeCaps(merged.back(), c);
+      if (!merged.empty() && cv::norm(c.pos - merged.back().pos) < fw0 &&
+          !concaveBetween(merged.back().k, c.k)) {
+        Cand& m = merged.back();
+        const int a = std::max(0, m.k - half), b = std::min(n - 1, c.k + half);
+        const cv::Point2f u = normalized(r.contour[b] - r.contour[a]);
+        int apex = m.k;
+        float best = -1e9f;
+        for (int j = m.k; j <= c.k; ++j) {
+          const float h = std::abs(cross(u, r.contour[j] - r.contour[a]));
+          if (h > best) best = h, apex = j;
+        }
+        m = {apex, std::max(m.score, c.score), m.first, c.last, r.contour[apex]};
       } else {
         merged.push_back(c);
       }
     }
     cands = std::move(merged);
   }
-  for (const auto& c : cands) r.candidates.push_back(r.contour[c.k]);
+  for (const auto& c : cands) r.candidates.push_back(c.pos);
   if (cands.size() < static_cast<std::size_t>(kFingerCount)) {
     r.reason = Reason::TooFewFingertips;
     return r;
   }
-  if (cands.size() > static_cast<std::size_t>(kFingerCount)) {
-    std::sort(cands.begin(), cands.end(),
-              [](const Cand& a, const Cand& b) { return a.score > b.score; });
-    cands.resize(kFingerCount);
+  // A fingertip whose pale or dark nail was lost to the table shows two horns (the nail folds) with
+  // a bay between them, where two touching fingertips show a narrow notch. Each close pair of
+  // neighbouring candidates is also offered as one tip (the middle of the bay's mouth), at a cost
+  // that is low when the bay is wide at half its depth or the horns are very close.
+  {
+    const std::size_t real = cands.size();
+    for (std::size_t i = 0; i + 1 < real; ++i) {
+      const Cand& c1 = cands[i];
+      const Cand& c2 = cands[i + 1];
+      const double s = cv::norm(c2.pos - c1.pos) / fw0;
+      if (s >= 1.1) continue;
+      const BayShape bay = bayShape(r.contour, c1.k, c2.k);
+      const double wide = bay.width_at_half / std::max(1e-6, cv::norm(c2.pos - c1.pos));
+      const double cost = 2.0 * std::clamp((s - 0.6) / 0.5, 0.0, 1.0) * (wide >= 0.55 ? 0.25 : 1.0);
+      const cv::Point2f mouth = 0.5f * (c1.pos + c2.pos);
+      int k_mid = c1.k;
+      float best = 1e9f;
+      for (int j = c1.k; j <= c2.k; ++j) {
+        const float d = static_cast<float>(cv::norm(r.contour[j] - mouth));
+        if (d < best) best = d, k_mid = j;
+      }
+      cands.push_back({k_mid, std::max(c1.score, c2.score), c1.first, c2.last, mouth, cost});
+    }
+    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
+      return a.first != b.first ? a.first < b.first : a.last < b.last;
+    });
   }
-  std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.k < b.k; });
+  {
+    std::vector<TipCandidate> tc;
+    for (const Cand& c : cands) tc.push_back({c.pos, c.score, c.first, c.last, c.cost});
+    const std::array<int, 5> pick = selectFiveTips(r.contour, tc, P, R, fw0);
+    std::vector<Cand> chosen;
+    for (int i : pick) chosen.push_back(cands[i]);
+    cands = std::move(chosen);
+  }
+  r.cap_width = fw0;
 
   // Gaps: the deepest edge point between neighbouring tips, measured from the chord between them.
   std::array<int, 4> gk{};
   std::array<double, 4> gdepth{};
   for (int g = 0; g < 4; ++g) {
-    const cv::Point2f a = r.contour[cands[g].k], b = r.contour[cands[g + 1].k];
+    const cv::Point2f a = cands[g].pos, b = cands[g + 1].pos;
     cv::Point2f nrm = perp(normalized(b - a));
     if (dot(nrm, P - 0.5f * (a + b)) < 0) nrm = -nrm;
     double best = -1e9;
-    for (int k = cands[g].k + 1; k < cands[g + 1].k; ++k) {
+    for (int k = cands[g].last + 1; k < cands[g + 1].first; ++k) {
       const double depth = dot(r.contour[k] - a, nrm);
       if (depth > best) best = depth, gk[g] = k;
     }
@@ -328,8 +460,7 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
   // centre) with the deepest gap: the thumb-index web reaches much nearer the palm than
   // ring-little.
   auto angleAt = [&](int i, int j) {
-    const cv::Point2f a = normalized(r.contour[cands[i].k] - P),
-                      b = normalized(r.contour[cands[j].k] - P);
+    const cv::Point2f a = normalized(cands[i].pos - P), b = normalized(cands[j].pos - P);
     return std::acos(std::clamp(dot(a, b), -1.f, 1.f)) + 1e-3f;
   };
   const double gap_first = cv::norm(r.contour[gk[0]] - P) + 1e-3,
@@ -341,7 +472,7 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
   for (int f = 0; f < kFingerCount; ++f) {
     const int c = thumb_first ? f : kFingerCount - 1 - f;
     r.tip_at[f] = cands[c].k;
-    r.tips[f] = r.contour[cands[c].k];
+    r.tips[f] = cands[c].pos;
     r.tip_confidence[f] = static_cast<float>(std::min(1.0, cands[c].score / CV_PI));
   }
   for (int g = 0; g < 4; ++g) {

@@ -28,12 +28,41 @@ struct TipsGaps {
   std::array<float, kGapCount> gap_confidence{};
   std::array<bool, kGapCount> gap_extended{};  // fingers touch: the gap was traced along the valley
   std::array<std::vector<cv::Point2f>, kGapCount>
-      split;                      // traced valley, from the notch to the gap
-  double finger_width = 0.0;      // first estimate of the finger width, proc px
+      split;                  // traced valley, from the notch to the gap
+  double finger_width = 0.0;  // first estimate of the finger width, proc px
+  double cap_width =
+      0.0;  // finger width guessed from the fingertip caps (guides the choice), proc px
   double thumb_confidence = 0.0;  // how clearly one end tip is the thumb, [0, 1]
   Handedness hand = Handedness::Unknown;
   bool contour_reversed = false;  // thumb..little runs against the contour's index direction
 };
+
+// Typical finger width over the radius of the palm's inscribed circle: the scale of the fingertip
+// search before any finger is measured. The median over the person-made 11k labels in
+// ../shared/data (0.47; 5% and 95% quantiles 0.41 and 0.59).
+inline constexpr double kFingerWidthPerPalmRadius = 0.47;
+
+// A fingertip candidate for selectFiveTips (proc px; contour indices of the unrolled contour).
+struct TipCandidate {
+  cv::Point2f pos;
+  double turn = 0.0;        // cap turning, rad
+  int first = 0, last = 0;  // contour span of its cap(s); first < last for a merged pair
+  double cost = 0.0;        // prior cost of the candidate (merged pairs), half turns
+};
+
+// Chooses the five tips among candidates sorted by contour span (see tips_gaps.cpp). Returns the
+// indices of the chosen candidates in contour order. Needs at least five non-overlapping ones.
+std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
+                                  const std::vector<TipCandidate>& candidates, cv::Point2f palm,
+                                  double palm_radius, double finger_width);
+
+// Depth of a concavity of the contour between indices ka < kb (below their chord) and its width
+// at half that depth, proc px.
+struct BayShape {
+  float depth = 0.f;
+  float width_at_half = 0.f;
+};
+BayShape bayShape(const std::vector<cv::Point2f>& contour, int ka, int kb);
 
 // `grey` is the processing-scale frame as smoothed CV_32F grey levels (the valley between touching
 // fingers is traced in it).
