@@ -5,6 +5,7 @@ add_library(fj_core
   detector.cpp
   detector_options.cpp
   errors.cpp
+  finger_band.cpp
   hand_frame.cpp
   image_io.cpp
   joints.cpp

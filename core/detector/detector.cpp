@@ -188,7 +188,8 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
 
   // Stage 4: joints.
   const auto t4 = Clock::now();
-  const JointsResult joints = placeJoints(tg, hf, t.grey, options_.joints);
+  t.joints = placeJoints(tg, hf, t.grey, options_.joints);
+  const JointsResult& joints = t.joints;
   res.timing.joints_ms = msSince(t4);
   res.finger_width_px = joints.finger_width * static_cast<float>(scale);
   for (int f = 0; f < kFingerCount; ++f) {

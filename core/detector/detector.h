@@ -7,6 +7,7 @@
 #include "detector/detection_result.h"
 #include "detector/detector_options.h"
 #include "detector/hand_frame.h"
+#include "detector/joints.h"
 #include "detector/segmentation.h"
 #include "detector/tips_gaps.h"
 
@@ -20,6 +21,7 @@ struct DetectionTrace {
   SegmentationResult segmentation;
   HandFrame frame;
   TipsGaps tips_gaps;
+  JointsResult joints;
 };
 
 // Not thread-safe: one Detector per thread (it keeps caches between frames). Cheap to copy.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "detector/finger_band.h"
 #include "detector/geometry_util.h"
 
 namespace fj::core {
@@ -142,6 +143,19 @@ float creaseRefine(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float 
   return best_c < -2.f ? best_s : prior;
 }
 
+// The first outline point, walking from contour index `from` in direction `step`, at least
+// `distance` px from where the walk began (the last point before the forearm or the image edge).
+cv::Point2f outlineAtDistance(const TipsGaps& tg, int from, int step, double distance) {
+  const int n = static_cast<int>(tg.contour.size());
+  const cv::Point2f start = tg.contour[from];
+  cv::Point2f last = start;
+  for (int k = from; k >= 0 && k < n && !tg.excluded[k]; k += step) {
+    last = tg.contour[k];
+    if (cv::norm(last - start) >= distance) break;
+  }
+  return last;
+}
+
 bool gapOpen(const TipsGaps& tg, int g) {
   return !tg.gap_extended[g];
 }
@@ -154,7 +168,8 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   const int s =
       tg.contour_reversed ? -1 : +1;  // contour step from a finger towards the little finger
   const float fw0 = static_cast<float>(tg.finger_width);
-  std::array<std::vector<cv::Point2f>, kFingerCount> thumb_side, little_side;
+  std::array<FingerBand, kFingerCount> bands;
+  std::array<float, kFingerCount> band_shift{};  // level of the tip in its band's frame, px
   std::array<Axis, kFingerCount> axes{};
   std::array<cv::Point2f, kFingerCount> tips{}, bases{};
   std::array<float, kFingerCount> lengths{}, widths{};
@@ -164,27 +179,50 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   for (int f = 1; f < kFingerCount; ++f) {
     const cv::Point2f tip0 = tg.tips[f];
     // Level of the finger's base: its gaps to the neighbouring long fingers.
+    // The index and little finger have a gap on one side only: the other end of their base is the
+    // outline on the free side as far from the tip as the gap is.
     cv::Point2f base;
     if (f == 1)
-      base = tg.gaps[1], open[f] = gapOpen(tg, 1);
+      base = 0.5f *
+             (tg.gaps[1] + outlineAtDistance(tg, tg.tip_at[1], -s, cv::norm(tg.gaps[1] - tip0))),
+      open[f] = gapOpen(tg, 1);
     else if (f == 4)
-      base = tg.gaps[3], open[f] = gapOpen(tg, 3);
+      base =
+          0.5f * (tg.gaps[3] + outlineAtDistance(tg, tg.tip_at[4], s, cv::norm(tg.gaps[3] - tip0))),
+      open[f] = gapOpen(tg, 3);
     else
       base = 0.5f * (tg.gaps[f - 1] + tg.gaps[f]), open[f] = gapOpen(tg, f - 1) && gapOpen(tg, f);
-    const cv::Point2f dir0 = normalized(base - tip0);
+    // Towards the base when both gaps are open (their webs are found reliably); along the hand's
+    // main axis when the finger touches a neighbour (closed fingers lie nearly parallel to it, and
+    // a traced valley can end on the wrong crease).
+    const bool touching = tg.gap_extended[f - 1] || (f < 4 && tg.gap_extended[f]);
+    const cv::Point2f dir0 = touching ? -frame.axis_main : normalized(base - tip0);
     const float len0 = std::max(1.f, dot(base - tip0, dir0));
-    const auto* split_thumb = tg.gap_extended[f - 1] ? &tg.split[f - 1] : nullptr;
-    const auto* split_little = (f < 4 && tg.gap_extended[f]) ? &tg.split[f] : nullptr;
-    const double reach = std::max<double>(2.0 * len0, 4.0 * fw0);
-    thumb_side[f] = sidePolyline(tg, tg.tip_at[f], -s, tg.gap_at[f - 1], split_thumb, reach);
-    little_side[f] =
-        sidePolyline(tg, tg.tip_at[f], s, f < 4 ? tg.gap_at[f] : -1, split_little, reach);
-    axes[f] = centreLine(thumb_side[f], little_side[f], tip0, dir0, 0.3f * fw0, 3.0f * fw0,
-                         std::max(1.f, 0.1f * fw0));
-    const int window = std::max(2, static_cast<int>(0.5f * fw0));
-    tips[f] = axes[f].sections >= 2 ? tipOnAxis(tg, tg.tip_at[f], axes[f], window) : tip0;
     bases[f] = base;
+    // The finger's band: both boundaries (outline or crease to the neighbour) followed from the
+    // tip towards the palm give its axis and its width profile.
+    bands[f] = traceFingerBand(grey, frame.hand_mask, tip0, dir0, fw0, len0);
+    const int window = std::max(2, static_cast<int>(0.8f * fw0));
+    if (bands[f].valid) {
+      axes[f] = {bands[f].tip, bands[f].dir, static_cast<int>(bands[f].s.size())};
+      tips[f] = distalEndOnAxis(tg.contour, tg.tip_at[f], window, bands[f].tip, bands[f].dir,
+                                0.35f * fw0);
+      // The end on the axis must lie on the finger's cap, near the chosen tip.
+      if (cv::norm(tips[f] - tip0) > 0.5f * fw0) tips[f] = tip0;
+      band_shift[f] = dot(tips[f] - bands[f].tip, bands[f].dir);
+    } else {
+      axes[f] = {tip0, dir0, 0};
+      tips[f] = tip0;
+    }
     lengths[f] = std::max(1.f, dot(base - tips[f], axes[f].dir));
+    if (bands[f].valid) {
+      const FingerBand& b = bands[f];
+      const cv::Point2f q = perp(b.dir);
+      for (std::size_t i = 0; i < b.s.size(); ++i) {
+        out.left_boundary[f].push_back(b.pointAt(b.s[i]) + b.left[i] * q);
+        out.right_boundary[f].push_back(b.pointAt(b.s[i]) + b.right[i] * q);
+      }
+    }
   }
 
   // PIPs and the finger width, twice: the width is measured across the PIP, and the PIP's expected
@@ -198,7 +236,7 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
       if (open[f]) prior = 0.5f * (prior + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
       pip_dist[f] = creaseRefine(grey, tips[f], axes[f].dir, prior, fw,
                                  static_cast<float>(options.crease_search_fw) * fw);
-      widths[f] = widthAt(thumb_side[f], little_side[f], tips[f], axes[f].dir, pip_dist[f]);
+      widths[f] = bands[f].valid ? bands[f].widthAt(pip_dist[f] + band_shift[f]) : 0.f;
     }
     float next = widths[2];
     if (!(next > 0.5f * fw && next < 1.6f * fw)) {

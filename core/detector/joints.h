@@ -14,6 +14,8 @@ namespace fj::core {
 struct JointsResult {
   std::array<FingerResult, kFingerCount> fingers;  // processing px
   float finger_width = 0.f;                        // middle finger across its PIP, processing px
+  // The traced boundaries of each long finger (thumb: empty), proc px, for overlays and tests.
+  std::array<std::vector<cv::Point2f>, kFingerCount> left_boundary, right_boundary;
 };
 
 // Places tip, DIP, PIP and MCP on every finger. Long fingers: the finger vector runs from the tip

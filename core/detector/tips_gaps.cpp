@@ -395,7 +395,7 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
     }
     cands = std::move(merged);
   }
-  for (const auto& c : cands) r.candidates.push_back(c.pos);
+  for (const auto& c : cands) r.candidates.push_back(c.pos), r.candidate_turn.push_back(c.score);
   if (cands.size() < static_cast<std::size_t>(kFingerCount)) {
     r.reason = Reason::TooFewFingertips;
     return r;
@@ -482,29 +482,8 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
     r.gap_confidence[g] = static_cast<float>(std::min(1.0, gdepth[c] / (0.8 * R)));
   }
 
-  // First finger width estimate: twice the inscribed radius on each long finger's centre, about a
-  // third of the way from its tip to its gaps (median over the four).
-  std::vector<double> widths;
-  for (int f = 1; f < kFingerCount; ++f) {
-    const cv::Point2f tip = r.tips[f];
-    const cv::Point2f base =
-        f == 4 ? r.gaps[3] : (f == 1 ? r.gaps[1] : 0.5f * (r.gaps[f - 1] + r.gaps[f]));
-    const cv::Point2f dir = normalized(base - tip);
-    const float len = static_cast<float>(cv::norm(base - tip));
-    const cv::Point2f q = perp(dir);
-    float best = 0.f;
-    for (float s = 0.25f * len; s <= 0.5f * len; s += 1.f)
-      for (float t = -0.2f * len; t <= 0.2f * len; t += 1.f)
-        best = std::max(best, sampleBilinear(frame.distance, tip + s * dir + t * q));
-    if (best > 0.f) widths.push_back(2.0 * best);
-  }
-  if (widths.empty()) {
-    r.reason = Reason::FingerWidthImplausible;
-    return r;
-  }
-  std::nth_element(widths.begin(), widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2),
-                   widths.end());
-  r.finger_width = widths[widths.size() / 2];
+  // First finger width estimate, refined by the joint stage on the fingers' bands.
+  r.finger_width = fw0;
 
   // Touching fingers leave only a shallow notch: extend such a gap along the line between them.
   if (options.touching_gap_depth > 0.0) {

@@ -20,6 +20,7 @@ struct TipsGaps {
   std::vector<cv::Point2f> contour;     // smoothed contour, proc px, starting on the forearm side
   std::vector<unsigned char> excluded;  // per point of `contour`: image edge or forearm
   std::vector<cv::Point2f> candidates;  // every fingertip candidate found, proc px
+  std::vector<float> candidate_turn;    // the outline's turn around each candidate's cap, rad
   std::array<int, kFingerCount> tip_at{};  // index into `contour`, thumb..little
   std::array<cv::Point2f, kFingerCount> tips;
   std::array<float, kFingerCount> tip_confidence{};

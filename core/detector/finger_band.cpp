@@ -1,0 +1,196 @@
+#include "detector/finger_band.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "detector/geometry_util.h"
+
+namespace fj::core {
+namespace {
+
+float interp(const std::vector<float>& s, const std::vector<float>& v, float at) {
+  if (s.empty() || at < s.front() || at > s.back()) return 0.f;
+  const float step = s.size() > 1 ? s[1] - s[0] : 1.f;
+  const float x = (at - s.front()) / step;
+  const std::size_t i = std::min(s.size() - 1, static_cast<std::size_t>(x));
+  if (i + 1 >= s.size()) return v[i];
+  const float f = x - static_cast<float>(i);
+  return (1.f - f) * v[i] + f * v[i + 1];
+}
+
+// One boundary of the band by dynamic programming over the levels. `side` is -1 (left) or +1
+// (right). Evidence per level and offset: the crease response inside the hand, a fixed strong
+// response on the last hand sample before the outline, nothing allowed beyond the outline. Moving
+// sideways costs `lambda` per px; a weak pull towards half the expected width keeps the boundary
+// from wandering into the finger where no line is visible.
+void traceBoundary(const std::vector<float>& crease, const std::vector<unsigned char>& inside,
+                   int levels, int J, int side, float fw, std::vector<float>& offset,
+                   std::vector<unsigned char>& free_edge) {
+  const int width = 2 * J + 1;
+  const int jmin = std::max(1, static_cast<int>(std::lround(0.2f * fw)));  // closest to the centre
+  const int states = J - jmin + 1;  // state m: offset side * (jmin + m)
+  const float edge_strength = 20.f, lambda = 1.5f, pull = 6.f / fw;
+  const float expected = 0.5f * fw;
+  std::vector<float> score(static_cast<std::size_t>(states)), next(score.size());
+  std::vector<int> back(static_cast<std::size_t>(levels * states), 0);
+  std::vector<int> edge_at(static_cast<std::size_t>(levels), -1);
+  auto evidence = [&](int i, int m, int edge) {
+    if (edge >= 0 && m > edge) return -1e6f;  // beyond the outline
+    const int j = J + side * (jmin + m);
+    float e = m == edge ? edge_strength : crease[i * width + j];
+    e -= pull * std::abs(static_cast<float>(jmin + m) - expected);
+    return e;
+  };
+  for (int i = 0; i < levels; ++i) {
+    // The first sample outside the hand, going outwards from the centre.
+    int edge = -1;
+    for (int m = 0; m < states; ++m) {
+      const int j = J + side * (jmin + m);
+      if (!inside[i * width + j]) {
+        edge = std::max(0, m - 1);
+        break;
+      }
+    }
+    edge_at[i] = edge;
+    for (int m = 0; m < states; ++m) {
+      float best = -1e9f;
+      int arg = m;
+      if (i == 0) {
+        best = 0.f;
+      } else {
+        for (int dm = -1; dm <= 1; ++dm) {
+          const int pm = m + dm;
+          if (pm < 0 || pm >= states) continue;
+          const float v = score[pm] - lambda * static_cast<float>(std::abs(dm));
+          if (v > best) best = v, arg = pm;
+        }
+      }
+      next[m] = best + evidence(i, m, edge);
+      back[i * states + m] = arg;
+    }
+    score.swap(next);
+  }
+  int m = static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
+  offset.assign(static_cast<std::size_t>(levels), 0.f);
+  free_edge.assign(static_cast<std::size_t>(levels), 0);
+  for (int i = levels - 1; i >= 0; --i) {
+    const bool at_edge = m == edge_at[i];
+    // On the outline the boundary lies half a sample beyond the last hand sample.
+    offset[i] = static_cast<float>(side) * (static_cast<float>(jmin + m) + (at_edge ? 0.5f : 0.f));
+    free_edge[i] = at_edge ? 1 : 0;
+    m = back[i * states + m];
+  }
+}
+
+}  // namespace
+
+float FingerBand::widthAt(float at) const {
+  if (s.empty()) return 0.f;
+  return interp(s, right, at) - interp(s, left, at);
+}
+
+float FingerBand::centreOffsetAt(float at) const {
+  if (s.empty()) return 0.f;
+  return 0.5f * (interp(s, right, at) + interp(s, left, at));
+}
+
+float FingerBand::medianWidth(float from, float to) const {
+  std::vector<float> w;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s[i] >= from && s[i] <= to) w.push_back(right[i] - left[i]);
+  if (w.empty()) return 0.f;
+  std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2), w.end());
+  return w[w.size() / 2];
+}
+
+FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f tip0,
+                           cv::Point2f dir0, float fw, float length,
+                           const FingerBandOptions& options) {
+  FingerBand band;
+  band.tip = tip0;
+  band.dir = normalized(dir0);
+  const cv::Point2f dir0n = band.dir;
+  if (fw < 4.f || grey.empty() || mask.empty()) return band;
+  const int J = std::max(3, static_cast<int>(std::ceil(1.0f * fw)));
+  const int width = 2 * J + 1;
+  const int k = std::max(1, static_cast<int>(std::lround(0.08f * fw)));  // crease half-width, px
+  const float from = options.from_fw * fw;
+  const float to = std::max(from + 4.f, options.to_fw * fw);
+  const float fit_to = std::max(from + 3.f, std::min(options.fit_to_fw * fw, length));
+  std::vector<float> g, crease;
+  std::vector<unsigned char> inside;
+  for (int iter = 0; iter <= options.iterations; ++iter) {
+    const cv::Point2f d = band.dir, q = perp(d);
+    int levels = static_cast<int>((to - from) / band.step) + 1;
+    g.assign(static_cast<std::size_t>(levels * width), 0.f);
+    inside.assign(g.size(), 0);
+    int valid_levels = levels;
+    for (int i = 0; i < levels; ++i) {
+      const cv::Point2f c = band.tip + (from + static_cast<float>(i) * band.step) * d;
+      if (!inMask(mask, c)) {  // the centre left the hand: the band ends here
+        valid_levels = i;
+        break;
+      }
+      for (int j = 0; j < width; ++j) {
+        const cv::Point2f p = c + static_cast<float>(j - J) * q;
+        g[i * width + j] = sampleBilinear(grey, p);
+        inside[i * width + j] = inMask(mask, p) ? 1 : 0;
+      }
+    }
+    levels = valid_levels;
+    if (levels < 4) return band;
+    crease.assign(static_cast<std::size_t>(levels * width), 0.f);
+    for (int i = 0; i < levels; ++i)
+      for (int j = k; j + k < width; ++j)
+        crease[i * width + j] =
+            0.5f * (g[i * width + j - k] + g[i * width + j + k]) - g[i * width + j];
+    traceBoundary(crease, inside, levels, J, -1, fw, band.left, band.left_free);
+    traceBoundary(crease, inside, levels, J, +1, fw, band.right, band.right_free);
+    band.s.resize(static_cast<std::size_t>(levels));
+    for (int i = 0; i < levels; ++i) band.s[i] = from + static_cast<float>(i) * band.step;
+    if (iter == options.iterations) break;
+    // Fit the centre line o(s) = a + b s, twice, the second time without outliers.
+    double a = 0.0, b = 0.0;
+    for (int pass = 0; pass < 2; ++pass) {
+      double sw = 0, ss = 0, so = 0, sss = 0, sso = 0;
+      for (int i = 0; i < levels; ++i) {
+        if (band.s[i] > fit_to) break;
+        const double o = 0.5 * (band.left[i] + band.right[i]);
+        if (pass == 1 && std::abs(o - (a + b * band.s[i])) > 0.15 * fw) continue;
+        sw += 1, ss += band.s[i], so += o, sss += band.s[i] * band.s[i], sso += band.s[i] * o;
+      }
+      const double det = sw * sss - ss * ss;
+      if (sw < 3 || std::abs(det) < 1e-9) break;
+      b = (sw * sso - ss * so) / det;
+      a = (so - b * ss) / sw;
+    }
+    b = std::clamp(b, -0.4, 0.4);  // at most about 22 degrees per refit
+    band.tip += static_cast<float>(a) * q;
+    band.dir = normalized(d + static_cast<float>(b) * q);
+    // Never further than max_turn_deg from the initial direction: a band that locks onto the
+    // wrong lines must not carry the finger across its neighbours.
+    const float limit = std::cos(options.max_turn_deg * static_cast<float>(CV_PI) / 180.f);
+    if (dot(band.dir, dir0n) < limit) {
+      const float sgn = cross(dir0n, band.dir) >= 0.f ? 1.f : -1.f;
+      const float ang = sgn * options.max_turn_deg * static_cast<float>(CV_PI) / 180.f;
+      band.dir = {dir0n.x * std::cos(ang) - dir0n.y * std::sin(ang),
+                  dir0n.x * std::sin(ang) + dir0n.y * std::cos(ang)};
+    }
+  }
+  band.valid = true;
+  return band;
+}
+
+cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_index, int window,
+                            cv::Point2f point, cv::Point2f dir, float half_width) {
+  const int n = static_cast<int>(contour.size());
+  float best = 1e9f;
+  for (int k = std::max(0, near_index - window); k <= std::min(n - 1, near_index + window); ++k) {
+    const cv::Point2f v = contour[k] - point;
+    if (std::abs(cross(dir, v)) > half_width) continue;
+    best = std::min(best, dot(v, dir));
+  }
+  return best < 1e8f ? point + best * dir : point;
+}
+
+}  // namespace fj::core
