@@ -122,7 +122,8 @@ const std::vector<ParameterInfo>& table() {
       FJ_PARAM(joints.mcp_gap_fw, "joints.mcp_gap_fw", T::Real, 0.0, 3.0, "FW",
                "MCP beyond the level of its open gaps"),
       FJ_PARAM(joints.crease_search_fw, "joints.crease_search_fw", T::Real, 0.0, 2.0, "FW",
-               "How far the PIP may move onto a skin crease (0 = off)"),
+               "Spread of the PIP's expected place: it moves onto the knuckle's skin creases "
+               "within about 3.5 times this (0 = off)"),
       FJ_PARAM(joints.thumb_ip_fw, "joints.thumb_ip_fw", T::Real, 0.3, 4.0, "FW",
                "Thumb: tip to IP along its centre line"),
       FJ_PARAM(joints.thumb_mcp_fw, "joints.thumb_mcp_fw", T::Real, 0.6, 8.0, "FW",

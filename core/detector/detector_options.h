@@ -54,13 +54,13 @@ struct TipsGapsOptions {
   double valley_max_length = 2.5;   // how far a gap may be extended, FW
 };
 
-// Joint placement along each finger vector (the tip and the finger's centre line are measured).
-// PIP: expected at `pip_fw` finger widths from the tip (and, when both gaps beside the finger are
-// open, also at `pip_ratio` of the tip-to-gap length L; the two are averaged), then moved onto the
-// darkest crease line across the finger within `crease_search_fw` (the PIP's dorsal skin creases,
-// which is how annotators and clinicians locate it). DIP and MCP follow from the measured tip-PIP
-// distance by the ratios of the phalanges (distal + nail soft tissue : middle : proximal); the MCP
-// is averaged with `mcp_gap_fw` beyond the level of open gaps.
+// Joint placement along each finger's axis (the tip, the axis and the width are measured on the
+// finger's band). PIP: expected at `pip_fw` finger widths from the tip (and, when both gaps beside
+// the finger are open, also at `pip_ratio` of the tip-to-gap length L; the two are averaged), then
+// placed on the dorsal skin creases of the knuckle (how annotators and clinicians locate it),
+// weighing the crease evidence against that expectation with a spread of `crease_search_fw`. DIP
+// and MCP follow from the tip-to-PIP distance by the ratios of the phalanges (distal + nail soft
+// tissue : middle : proximal); without a band the MCP lies `mcp_gap_fw` beyond the gaps' level.
 // Anatomical basis: Buryanov A., Kotiuk V., "Proportions of hand segments", Int. J. Morphol.
 // 28(3):755-758, 2010 (distal : middle : proximal phalanx, mm, for II-V: 15.8:22.4:39.8,
 // 17.4:26.3:44.6, 17.3:25.7:41.4, 16.0:18.1:32.7) with ~3 mm of pulp beyond the distal phalanx. The
@@ -71,10 +71,12 @@ struct JointOptions {
   std::array<double, 4> pip_ratio = {0.65, 0.63, 0.66, 0.72};   // tip->PIP / L (open gaps only)
   std::array<double, 4> dip_of_pip = {0.46, 0.44, 0.44, 0.51};  // tip->DIP / tip->PIP (anatomy)
   std::array<double, 4> mcp_of_pip = {0.91, 0.91, 0.87, 0.83};  // PIP->MCP / tip->PIP (anatomy)
-  double mcp_gap_fw = 0.9;        // MCP beyond the level of its open gaps, FW
-  double crease_search_fw = 0.6;  // how far the PIP may move onto a skin crease, FW (0 = off)
-  double thumb_ip_fw = 1.37;      // thumb tip->IP along its centre line, FW
-  double thumb_mcp_fw = 2.70;     // thumb tip->MCP along its centre line, FW
+  double mcp_gap_fw = 0.9;  // MCP beyond the level of its open gaps, FW
+  double crease_search_fw =
+      0.35;                    // spread of the PIP's expected place along the finger, FW: the
+                               // PIP moves onto the creases within about 3.5 times this (0 = off)
+  double thumb_ip_fw = 1.37;   // thumb tip->IP along its centre line, FW
+  double thumb_mcp_fw = 2.70;  // thumb tip->MCP along its centre line, FW
 };
 
 struct VerificationOptions {

@@ -102,45 +102,64 @@ Keypoint kp(cv::Point2f p, float c) {
   return {p, std::clamp(c, 0.f, 1.f), true};
 }
 
-// Mean grey level across the middle of the finger at distance s from the tip along `dir`.
-float acrossMean(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float s, float half_width) {
-  const cv::Point2f q = perp(dir), c = tip + s * dir;
-  float sum = 0.f;
-  int n = 0;
-  for (float t = -half_width; t <= half_width; t += 1.f, ++n)
-    sum += sampleBilinear(grey, c + t * q);
-  return n ? sum / static_cast<float>(n) : 0.f;
-}
-
-// The PIP's dorsal skin creases: the darkest line across the finger near the expected distance.
-// Returns the refined tip-to-PIP distance, or `prior` when no crease stands out.
-float creaseRefine(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float prior, float fw,
-                   float search) {
-  if (search <= 0.f || grey.empty()) return prior;
-  const float delta = std::max(1.5f, 0.12f * fw);
-  const float lo = std::max(0.5f * prior, prior - search), hi = prior + search;
-  const float step = 0.5f;
-  const int n = static_cast<int>((hi - lo) / step) + 1;
-  std::vector<float> c(static_cast<std::size_t>(n));
+// The PIP on its dorsal skin creases. Along the finger's centre line, the grey level averaged
+// across the middle of the finger shows each knuckle as a band of thin dark creases on a broader
+// darker patch of wrinkled skin: the evidence E(s) is the darkness of s against its neighbours at
+// both scales (0.12 and 0.35 finger widths), in units of its own robust spread along the finger.
+// The PIP maximises E(s) + E(dip_ratio s) / 2 (the DIP's creases lie at a fixed fraction of the
+// tip-to-PIP distance) minus the log of a Gaussian prior around `prior` with a spread of
+// `prior_sd`. Returns the tip-to-PIP distance, px; `prior` when the profile is flat (no texture).
+float pipOnCreases(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float prior, float fw,
+                   float prior_sd, float dip_ratio, float lo, float hi) {
+  if (grey.empty() || prior_sd <= 0.f || hi <= lo) return prior;
+  const float step = 1.f;
+  const float from = std::max(1.f, 0.3f * fw), to = hi + 0.5f * fw;
+  const int n = static_cast<int>((to - from) / step) + 1;
+  if (n < 8) return prior;
+  const cv::Point2f q = perp(dir);
   const float hw = std::max(1.f, 0.3f * fw);
+  std::vector<float> m(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const float s = lo + step * static_cast<float>(i);
-    c[i] = acrossMean(grey, tip, dir, s, hw) - 0.5f * (acrossMean(grey, tip, dir, s - delta, hw) +
-                                                       acrossMean(grey, tip, dir, s + delta, hw));
+    const cv::Point2f c = tip + (from + step * static_cast<float>(i)) * dir;
+    float sum = 0.f;
+    int cnt = 0;
+    for (float t = -hw; t <= hw; t += 1.f, ++cnt) sum += sampleBilinear(grey, c + t * q);
+    m[i] = sum / static_cast<float>(std::max(1, cnt));
   }
-  // A knuckle has a band of creases: smooth over about a tenth of a finger width.
-  const int r = std::max(1, static_cast<int>(0.1f * fw / step));
-  float best = 1e9f, best_s = prior, best_c = 0.f;
+  const int d1 = std::max(1, static_cast<int>(std::lround(0.12f * fw / step)));
+  const int d2 = std::max(2, static_cast<int>(std::lround(0.35f * fw / step)));
+  const int sm = std::max(1, static_cast<int>(std::lround(0.08f * fw / step)));
+  auto at = [&](int i) { return m[std::clamp(i, 0, n - 1)]; };
+  std::vector<float> e(static_cast<std::size_t>(n)), es(e.size());
+  for (int i = 0; i < n; ++i)
+    e[i] = 0.5f * (at(i - d1) + at(i + d1)) - at(i) + 0.5f * (at(i - d2) + at(i + d2)) - at(i);
   for (int i = 0; i < n; ++i) {
     float v = 0.f;
-    int m = 0;
-    for (int j = std::max(0, i - r); j <= std::min(n - 1, i + r); ++j, ++m) v += c[j];
-    v /= static_cast<float>(m);
-    const float s = lo + step * static_cast<float>(i);
-    const float score = v + 4.f * std::abs(s - prior) / fw;  // grey levels per FW of displacement
-    if (score < best) best = score, best_s = s, best_c = v;
+    int cnt = 0;
+    for (int j = std::max(0, i - sm); j <= std::min(n - 1, i + sm); ++j, ++cnt) v += e[j];
+    es[i] = v / static_cast<float>(cnt);
   }
-  return best_c < -2.f ? best_s : prior;
+  std::vector<float> sorted = es;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const float med = sorted[n / 2];
+  for (auto& v : sorted) v = std::abs(v - med);
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const float sigma = 1.4826f * sorted[n / 2];
+  if (sigma < 0.05f) return prior;
+  auto evidence = [&](float dist) {
+    const float x = (dist - from) / step;
+    const int i = static_cast<int>(std::floor(x));
+    if (i < 0 || i + 1 >= n) return 0.f;
+    const float f = x - static_cast<float>(i);
+    return ((1.f - f) * es[i] + f * es[i + 1] - med) / sigma;
+  };
+  float best = -1e9f, best_s = prior;
+  for (float sv = lo; sv <= hi; sv += 0.5f) {
+    const float z = (sv - prior) / prior_sd;
+    const float score = evidence(sv) + 0.5f * evidence(dip_ratio * sv) - 0.5f * z * z;
+    if (score > best) best = score, best_s = sv;
+  }
+  return best_s;
 }
 
 // The first outline point, walking from contour index `from` in direction `step`, at least
@@ -155,6 +174,11 @@ cv::Point2f outlineAtDistance(const TipsGaps& tg, int from, int step, double dis
   }
   return last;
 }
+
+// Width across the PIP of the index, middle, ring and little finger relative to the middle
+// finger's: medians over the person-made 11k labels in ../shared/data (traced band widths at the
+// labelled PIPs).
+constexpr std::array<float, 4> kWidthOfMiddle = {0.96f, 1.f, 0.93f, 0.82f};
 
 bool gapOpen(const TipsGaps& tg, int g) {
   return !tg.gap_extended[g];
@@ -234,15 +258,22 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
       const int li = f - 1;
       float prior = static_cast<float>(options.pip_fw[li]) * fw;
       if (open[f]) prior = 0.5f * (prior + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
-      pip_dist[f] = creaseRefine(grey, tips[f], axes[f].dir, prior, fw,
-                                 static_cast<float>(options.crease_search_fw) * fw);
+      pip_dist[f] = options.crease_search_fw > 0.0
+                        ? pipOnCreases(grey, tips[f], axes[f].dir, prior, fw,
+                                       static_cast<float>(options.crease_search_fw) * fw,
+                                       static_cast<float>(options.dip_of_pip[li]),
+                                       prior - 1.2f * fw, prior + 1.2f * fw)
+                        : prior;
       widths[f] = bands[f].valid ? bands[f].widthAt(pip_dist[f] + band_shift[f]) : 0.f;
     }
+    // FW is the middle finger's width across its PIP; failing that, the others' scaled to it.
     float next = widths[2];
     if (!(next > 0.5f * fw && next < 1.6f * fw)) {
       std::vector<float> ok;
-      for (int f = 1; f < kFingerCount; ++f)
-        if (widths[f] > 0.5f * fw && widths[f] < 1.6f * fw) ok.push_back(widths[f]);
+      for (int f = 1; f < kFingerCount; ++f) {
+        const float w = widths[f] / kWidthOfMiddle[f - 1];
+        if (w > 0.5f * fw && w < 1.6f * fw) ok.push_back(w);
+      }
       if (ok.empty()) {
         next = fw;
       } else {
@@ -258,8 +289,12 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     const int li = f - 1;
     const cv::Point2f d = axes[f].dir, tip = tips[f];
     const float dp = pip_dist[f];
-    float dm = dp * (1.f + static_cast<float>(options.mcp_of_pip[li]));
-    if (open[f]) dm = 0.5f * (dm + lengths[f] + static_cast<float>(options.mcp_gap_fw) * fw);
+    // The MCP continues the finger beyond the PIP by a fixed fraction of the tip-to-PIP distance
+    // (the phalanges' proportions; in the labels this ratio varies by only 0.05, while the MCP's
+    // distance beyond the gaps varies by 0.3 FW). Without a band (no crease search) the gaps'
+    // level is all there is.
+    const float dm = bands[f].valid ? dp * (1.f + static_cast<float>(options.mcp_of_pip[li]))
+                                    : lengths[f] + static_cast<float>(options.mcp_gap_fw) * fw;
     FingerResult& fr = out.fingers[f];
     const float gap_conf =
         0.5f * (tg.gap_confidence[std::max(0, f - 1)] + tg.gap_confidence[std::min(3, f)]);
