@@ -184,13 +184,26 @@ FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f
 cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_index, int window,
                             cv::Point2f point, cv::Point2f dir, float half_width) {
   const int n = static_cast<int>(contour.size());
+  const int lo = std::max(0, near_index - window), hi = std::min(n - 1, near_index + window);
   float best = 1e9f;
-  for (int k = std::max(0, near_index - window); k <= std::min(n - 1, near_index + window); ++k) {
-    const cv::Point2f v = contour[k] - point;
-    if (std::abs(cross(dir, v)) > half_width) continue;
-    best = std::min(best, dot(v, dir));
+  cv::Point2f out = point;
+  // Where the outline crosses the axis; the most distal crossing is the finger's end.
+  for (int k = lo; k < hi; ++k) {
+    const cv::Point2f a = contour[k] - point, b = contour[k + 1] - point;
+    const float ca = cross(dir, a), cb = cross(dir, b);
+    if ((ca > 0.f) == (cb > 0.f) && ca != 0.f) continue;
+    const float t = ca == cb ? 0.f : ca / (ca - cb);
+    const cv::Point2f c = a + t * (b - a);
+    if (dot(c, dir) < best) best = dot(c, dir), out = point + c;
   }
-  return best < 1e8f ? point + best * dir : point;
+  if (best < 1e8f) return out;
+  // No crossing (the axis misses the cap): the outline point nearest to the axis, if near.
+  float nearest = half_width;
+  for (int k = lo; k <= hi; ++k) {
+    const float off = std::abs(cross(dir, contour[k] - point));
+    if (off < nearest) nearest = off, out = contour[k];
+  }
+  return out;
 }
 
 }  // namespace fj::core

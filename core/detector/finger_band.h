@@ -49,9 +49,10 @@ FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f
                            cv::Point2f dir0, float fw, float length,
                            const FingerBandOptions& options = {});
 
-// The distal end of a finger on the line through `point` along `dir` (unit, towards the palm): the
-// most distal point of the hand outline within `half_width` px of the line, projected onto it.
-// Returns `point` when no outline point is near the line.
+// The distal end of a finger on its axis (the line through `point` along `dir`, unit, towards the
+// palm): the most distal crossing of that line with the outline among the contour points within
+// `window` of index `near_index`. Without a crossing, the outline point nearest to the line if it
+// is within `half_width` px of it, else `point`. Always a point of the outline or `point`.
 cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_index, int window,
                             cv::Point2f point, cv::Point2f dir, float half_width);
 

@@ -10,93 +10,11 @@
 namespace fj::core {
 namespace {
 
-// The edge of one side of a finger: contour points from the tip towards `stop` (exclusive of the
-// forearm and the image edge), then the traced split line when the neighbour touches.
-std::vector<cv::Point2f> sidePolyline(const TipsGaps& tg, int from, int step, int stop,
-                                      const std::vector<cv::Point2f>* split, double max_len) {
-  std::vector<cv::Point2f> out;
-  const int n = static_cast<int>(tg.contour.size());
-  double len = 0.0;
-  for (int k = from; k >= 0 && k < n; k += step) {
-    if (tg.excluded[k]) break;
-    if (!out.empty()) len += cv::norm(tg.contour[k] - out.back());
-    out.push_back(tg.contour[k]);
-    if (k == stop || len > max_len) break;
-  }
-  if (split && split->size() > 1) out.insert(out.end(), split->begin() + 1, split->end());
-  return out;
-}
-
-// First point of `line` whose projection on `dir` from `origin` reaches `level`, interpolated.
-bool pointAtLevel(const std::vector<cv::Point2f>& line, cv::Point2f origin, cv::Point2f dir,
-                  float level, cv::Point2f& out) {
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    const float a = dot(line[i - 1] - origin, dir), b = dot(line[i] - origin, dir);
-    if ((a - level) * (b - level) <= 0.f && a != b) {
-      const float t = (level - a) / (b - a);
-      out = line[i - 1] + t * (line[i] - line[i - 1]);
-      return true;
-    }
-  }
-  return false;
-}
-
 struct Axis {
   cv::Point2f point;  // a point on the centre line
   cv::Point2f dir;    // unit, from the tip towards the base
   int sections = 0;   // matched cross-sections used
 };
-
-// Centre line from the midpoints of cross-sections matched at the same level on both edges.
-Axis centreLine(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b,
-                cv::Point2f tip, cv::Point2f dir0, float from, float to, float step) {
-  std::vector<cv::Point2f> mids;
-  for (float h = from; h <= to; h += step) {
-    cv::Point2f pa, pb;
-    if (pointAtLevel(a, tip, dir0, h, pa) && pointAtLevel(b, tip, dir0, h, pb))
-      mids.push_back(0.5f * (pa + pb));
-  }
-  Axis ax{tip, dir0, static_cast<int>(mids.size())};
-  if (mids.size() < 2) return ax;
-  cv::Point2f m(0.f, 0.f);
-  for (const auto& p : mids) m += p;
-  m *= 1.f / static_cast<float>(mids.size());
-  double sxx = 0, sxy = 0, syy = 0;
-  for (const auto& p : mids) {
-    const cv::Point2f q = p - m;
-    sxx += q.x * q.x, sxy += q.x * q.y, syy += q.y * q.y;
-  }
-  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  cv::Point2f d(static_cast<float>(std::cos(theta)), static_cast<float>(std::sin(theta)));
-  if (dot(d, dir0) < 0) d = -d;
-  // With only a short stretch of edge the fit is noisy: do not let it turn far from the prior.
-  if (dot(d, dir0) < std::cos(25.0 * CV_PI / 180.0)) d = dir0;
-  ax.point = m;
-  ax.dir = d;
-  return ax;
-}
-
-// The finger's distal end on its centre line: the contour point near the tip candidate closest to
-// the line, preferring the most distal.
-cv::Point2f tipOnAxis(const TipsGaps& tg, int tip_at, const Axis& ax, int window) {
-  const int n = static_cast<int>(tg.contour.size());
-  cv::Point2f best = tg.contour[tip_at];
-  float best_score = 1e9f;
-  for (int k = std::max(0, tip_at - window); k <= std::min(n - 1, tip_at + window); ++k) {
-    const cv::Point2f q = tg.contour[k] - ax.point;
-    const float off = std::abs(cross(q, ax.dir));
-    const float score = off + 0.05f * dot(q, ax.dir);
-    if (score < best_score) best_score = score, best = tg.contour[k];
-  }
-  return best;
-}
-
-float widthAt(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, cv::Point2f tip,
-              cv::Point2f dir, float level) {
-  cv::Point2f pa, pb;
-  if (!pointAtLevel(a, tip, dir, level, pa) || !pointAtLevel(b, tip, dir, level, pb)) return 0.f;
-  return std::abs(dot(pb - pa, perp(dir)));
-}
 
 Keypoint kp(cv::Point2f p, float c) {
   return {p, std::clamp(c, 0.f, 1.f), true};
@@ -179,6 +97,9 @@ cv::Point2f outlineAtDistance(const TipsGaps& tg, int from, int step, double dis
 // finger's: medians over the person-made 11k labels in ../shared/data (traced band widths at the
 // labelled PIPs).
 constexpr std::array<float, 4> kWidthOfMiddle = {0.96f, 1.f, 0.93f, 0.82f};
+// The thumb is about this much wider than the middle finger (Buryanov & Kotiuk 2010: breadth at
+// the IP about 20 mm against 17 mm at the middle finger's PIP).
+constexpr float kThumbWidthOfMiddle = 1.15f;
 
 bool gapOpen(const TipsGaps& tg, int g) {
   return !tg.gap_extended[g];
@@ -310,66 +231,68 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     fr.width_px = widths[f];
   }
 
-  // Thumb: follow its centre line from the tip by maximising the distance to the hand edge across
-  // the line, starting along the midline of its two edges.
+  // Thumb: two bands, as the thumb bends at its IP joint (by up to about 25 degrees in the
+  // labels). The distal band starts from the tip towards the thumb's base (between the web and the
+  // outline on the outer side as far from the tip); the IP lies on its creases near the expected
+  // distance; the proximal band continues from the IP and carries the MCP.
   {
     FingerResult& fr = out.fingers[0];
     const cv::Point2f tip0 = tg.tips[0];
-    const auto index_side = sidePolyline(tg, tg.tip_at[0], s, tg.gap_at[0], nullptr, 4.0 * fw);
-    const auto outer_side = sidePolyline(tg, tg.tip_at[0], -s, -1, nullptr, 4.0 * fw);
-    const cv::Point2f dir0 = normalized(frame.palm_centre - tip0);
-    const Axis ax = centreLine(index_side, outer_side, tip0, dir0, 0.5f * fw, 1.6f * fw, 1.f);
-    const cv::Point2f tip =
-        ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[0], ax, std::max(2, static_cast<int>(0.5f * fw)))
-                         : tip0;
-    std::vector<cv::Point2f> line{tip};
-    cv::Point2f p = tip, d = ax.dir;
-    const float total = static_cast<float>(options.thumb_mcp_fw) * fw * 1.05f;
-    const int search = std::max(1, static_cast<int>(std::lround(0.3f * fw)));
-    float len = 0.f;
-    // Beyond the thumb-index web the ridge runs into the palm: from there keep the direction.
-    const float web_level = dot(tg.gaps[0] - tip, ax.dir);
-    while (len < total) {
-      const cv::Point2f q = perp(d);
-      cv::Point2f next = p + d;
-      if (dot(next - tip, ax.dir) < web_level) {
-        float best = -1.f;
-        cv::Point2f best_p = next;
-        for (int j = -search; j <= search; ++j) {
-          const cv::Point2f c = p + d + static_cast<float>(j) * 0.5f * q;
-          const float v =
-              sampleBilinear(frame.distance, c) - 0.02f * std::abs(static_cast<float>(j));
-          if (v > best) best = v, best_p = c;
-        }
-        next = best_p;
-        d = normalized(0.85f * d + 0.15f * normalized(next - p));
-        next = p + d;
+    const float tw = kThumbWidthOfMiddle * fw;
+    const double web = cv::norm(tg.gaps[0] - tip0);
+    const cv::Point2f base = 0.5f * (tg.gaps[0] + outlineAtDistance(tg, tg.tip_at[0], -s, web));
+    const cv::Point2f dir0 = normalized(base - tip0);
+    FingerBandOptions distal;
+    distal.from_fw = 0.5f, distal.to_fw = 2.0f, distal.fit_to_fw = 1.6f, distal.max_turn_deg = 25.f;
+    const FingerBand bd =
+        traceFingerBand(grey, frame.hand_mask, tip0, dir0, tw, static_cast<float>(web), distal);
+    cv::Point2f tip = tip0, d = dir0;
+    if (bd.valid) {
+      d = bd.dir;
+      // Seen from above, the thumb lies on its side and its cap is lopsided: its end is the
+      // outline point furthest along the axis (annotators mark it there), not where the axis
+      // crosses the outline.
+      const int n = static_cast<int>(tg.contour.size());
+      const int window = std::max(2, static_cast<int>(0.8f * tw));
+      float best = 1e9f;
+      for (int k = std::max(0, tg.tip_at[0] - window); k <= std::min(n - 1, tg.tip_at[0] + window);
+           ++k) {
+        const cv::Point2f v = tg.contour[k] - bd.tip;
+        if (std::abs(cross(d, v)) > 0.6f * tw) continue;
+        if (dot(v, d) < best) best = dot(v, d), tip = tg.contour[k];
       }
-      len += 1.f;
-      p = next;
-      line.push_back(p);
+      if (cv::norm(tip - tip0) > 0.5f * tw) tip = tip0;
     }
-    auto along = [&](float a) {
-      float acc = 0.f;
-      for (std::size_t i = 1; i < line.size(); ++i) {
-        const float seg = static_cast<float>(cv::norm(line[i] - line[i - 1]));
-        if (acc + seg >= a)
-          return line[i - 1] + ((a - acc) / std::max(seg, 1e-6f)) * (line[i] - line[i - 1]);
-        acc += seg;
-      }
-      return line.back();
-    };
+    const float ip_prior = static_cast<float>(options.thumb_ip_fw) * fw;
+    const float ip =
+        options.crease_search_fw > 0.0
+            ? pipOnCreases(grey, bd.valid ? bd.tip + dot(tip - bd.tip, d) * d : tip, d, ip_prior,
+                           fw, static_cast<float>(options.crease_search_fw) * fw, 0.f,
+                           ip_prior - 0.8f * fw, ip_prior + 0.8f * fw)
+            : ip_prior;
+    // The IP lies on the band's axis, `ip` beyond the level of the tip.
+    const cv::Point2f axis_tip = bd.valid ? bd.tip + dot(tip - bd.tip, d) * d : tip;
+    const cv::Point2f ip_pos = axis_tip + ip * d;
+    const float ip_to_mcp =
+        std::max(0.2f * fw, static_cast<float>(options.thumb_mcp_fw) * fw - ip_prior);
+    FingerBandOptions proximal;
+    proximal.from_fw = 0.2f, proximal.to_fw = 1.6f, proximal.fit_to_fw = 1.4f,
+    proximal.max_turn_deg = 30.f;
+    const FingerBand bp =
+        traceFingerBand(grey, frame.hand_mask, ip_pos, d, tw, 1.5f * ip_to_mcp, proximal);
+    cv::Point2f dp = d, ip_on_axis = ip_pos;
+    if (bp.valid) dp = bp.dir, ip_on_axis = bp.tip;
+    const cv::Point2f mcp_pos = ip_on_axis + ip_to_mcp * dp;
     const float conf = std::min(tg.tip_confidence[0], static_cast<float>(tg.thumb_confidence));
     fr.tip = kp(tip, tg.tip_confidence[0]);
-    fr.pip = kp(along(static_cast<float>(options.thumb_ip_fw) * fw), conf);
-    fr.mcp = kp(along(static_cast<float>(options.thumb_mcp_fw) * fw), 0.7f * conf);
+    fr.pip = kp(ip_pos, conf * (bd.valid ? 1.f : 0.7f));
+    fr.mcp = kp(mcp_pos, 0.7f * conf * (bp.valid ? 1.f : 0.7f));
     fr.dip = Keypoint{};
     fr.base = fr.mcp.pos;
     fr.direction = normalized(tip - fr.mcp.pos);
-    fr.length_px = static_cast<float>(options.thumb_mcp_fw) * fw;
-    fr.width_px =
-        widthAt(index_side, outer_side, tip, ax.dir, static_cast<float>(options.thumb_ip_fw) * fw);
-    fr.centre_line = std::move(line);
+    fr.length_px = cv::norm(ip_pos - tip) + cv::norm(mcp_pos - ip_pos);
+    fr.width_px = bd.valid ? bd.widthAt(ip + dot(tip - bd.tip, bd.dir) * -1.f) : 0.f;
+    fr.centre_line = {tip, ip_pos, mcp_pos};
   }
   return out;
 }
