@@ -181,10 +181,6 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
   for (const auto& c : tg.candidates) res.tip_candidates.push_back(toImagePx(c, scale));
   if (!tg.valid) return finish(Status::Rejected, {tg.reason.value_or(Reason::TooFewFingertips)});
   res.hand = tg.hand;
-  for (int g = 0; g < kGapCount; ++g) {
-    res.gaps[g] = {toImagePx(tg.gaps[g], scale), tg.gap_confidence[g], true};
-    for (const auto& p : tg.split[g]) res.gap_splits[g].push_back(toImagePx(p, scale));
-  }
 
   // Stage 4: joints.
   const auto t4 = Clock::now();
@@ -192,6 +188,10 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
   const JointsResult& joints = t.joints;
   res.timing.joints_ms = msSince(t4);
   res.finger_width_px = joints.finger_width * static_cast<float>(scale);
+  for (int g = 0; g < kGapCount; ++g) {
+    res.gaps[g] = {toImagePx(joints.gaps[g], scale), tg.gap_confidence[g], true};
+    for (const auto& p : joints.web_paths[g]) res.gap_splits[g].push_back(toImagePx(p, scale));
+  }
   for (int f = 0; f < kFingerCount; ++f) {
     const FingerResult& in = joints.fingers[f];
     FingerResult& out = res.fingers[f];

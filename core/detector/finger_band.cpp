@@ -206,4 +206,58 @@ cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_in
   return out;
 }
 
+std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Point2f dir, float fw,
+                                  float max_len, float max_ratio) {
+  std::vector<cv::Point2f> out{start};
+  const int steps = std::max(2, static_cast<int>(max_len));
+  const int J = std::max(2, static_cast<int>(std::lround(0.35f * fw)));
+  const int width = 2 * J + 1;
+  const cv::Point2f u = normalized(dir), q = perp(u);
+  std::vector<float> g(static_cast<std::size_t>(steps * width));
+  for (int si = 0; si < steps; ++si)
+    for (int j = 0; j < width; ++j)
+      g[si * width + j] =
+          sampleBilinear(grey, start + static_cast<float>(si) * u + static_cast<float>(j - J) * q);
+  // Darkest continuous line: minimise the summed grey level, one px sideways per step at most.
+  const float lambda = 3.f;
+  std::vector<float> cost(static_cast<std::size_t>(width)), next(cost.size());
+  std::vector<int> back(g.size(), 0);
+  for (int j = 0; j < width; ++j) cost[j] = g[j] + 2.f * static_cast<float>(std::abs(j - J));
+  for (int si = 1; si < steps; ++si) {
+    for (int j = 0; j < width; ++j) {
+      float best = 1e9f;
+      int arg = j;
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int pj = j + dj;
+        if (pj < 0 || pj >= width) continue;
+        const float v = cost[pj] + lambda * static_cast<float>(std::abs(dj));
+        if (v < best) best = v, arg = pj;
+      }
+      next[j] = best + g[si * width + j];
+      back[si * width + j] = arg;
+    }
+    cost.swap(next);
+  }
+  std::vector<int> path(static_cast<std::size_t>(steps));
+  path[steps - 1] = static_cast<int>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+  for (int si = steps - 1; si > 0; --si) path[si - 1] = back[si * width + path[si]];
+  // Walk from the notch while the line stays dark against the skin beside it.
+  const int fade = std::max(2, static_cast<int>(0.15f * fw));
+  int end = 0, bright = 0;
+  for (int si = 0; si < steps; ++si) {
+    const cv::Point2f c = start + static_cast<float>(si) * u + static_cast<float>(path[si] - J) * q;
+    const float side = 0.5f * (sampleBilinear(grey, c - static_cast<float>(J) * q) +
+                               sampleBilinear(grey, c + static_cast<float>(J) * q));
+    const float v = g[si * width + path[si]];
+    if (side > 1.f && v < max_ratio * side) {
+      end = si, bright = 0;
+    } else if (++bright >= fade) {
+      break;
+    }
+  }
+  for (int si = 1; si <= end; ++si)
+    out.push_back(start + static_cast<float>(si) * u + static_cast<float>(path[si] - J) * q);
+  return out;
+}
+
 }  // namespace fj::core

@@ -56,4 +56,14 @@ FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f
 cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_index, int window,
                             cv::Point2f point, cv::Point2f dir, float half_width);
 
+// The web between two neighbouring long fingers: from `start` (the deepest point of the notch in
+// the outline) along `dir` (unit, towards the palm) the darkest line is traced by dynamic
+// programming through a corridor of +-0.35 `fw`; where the fingers touch it is the crease between
+// them, where they part the shadowed table between them. The web is the last point where that line
+// is clearly darker than the skin beside it (its grey level below `max_ratio` of the mean at
+// +-0.35 `fw` across), followed for at most `max_len` px. Returns the path from `start` to the web
+// (at least `start`).
+std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Point2f dir, float fw,
+                                  float max_len, float max_ratio = 0.88f);
+
 }  // namespace fj::core

@@ -170,6 +170,31 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     }
   }
 
+  // The webs between the long fingers: from the notch along the dark line between them (the
+  // crease where they touch, the shadowed table where they part) to where it fades. The outline's
+  // notch stops short of the web where the shadowed table between the fingers differs from the
+  // table and so was taken for hand. The fingers' lengths are measured to the webs' level.
+  out.gaps[0] = tg.gaps[0];
+  for (int g = 1; g < kGapCount; ++g) {
+    const cv::Point2f start = tg.contour[tg.gap_at[g]];
+    const cv::Point2f u = normalized(axes[g].dir + axes[g + 1].dir);
+    out.web_paths[g] = traceWeb(grey, start, u, fw0, 5.f * fw0);
+    out.gaps[g] = out.web_paths[g].back();
+  }
+  for (int f = 1; f < kFingerCount; ++f) {
+    cv::Point2f base;
+    if (f == 1)
+      base = 0.5f * (out.gaps[1] +
+                     outlineAtDistance(tg, tg.tip_at[1], -s, cv::norm(out.gaps[1] - tips[f])));
+    else if (f == 4)
+      base = 0.5f * (out.gaps[3] +
+                     outlineAtDistance(tg, tg.tip_at[4], s, cv::norm(out.gaps[3] - tips[f])));
+    else
+      base = 0.5f * (out.gaps[f - 1] + out.gaps[f]);
+    bases[f] = base;
+    lengths[f] = std::max(1.f, dot(base - tips[f], axes[f].dir));
+  }
+
   // PIPs and the finger width, twice: the width is measured across the PIP, and the PIP's expected
   // place is given in finger widths.
   std::array<float, kFingerCount> pip_dist{};

@@ -14,6 +14,10 @@ namespace fj::core {
 struct JointsResult {
   std::array<FingerResult, kFingerCount> fingers;  // processing px
   float finger_width = 0.f;                        // middle finger across its PIP, processing px
+  // The webs between neighbouring fingers (thumb-index as found by the tips stage; the others
+  // followed from the notch along the dark line between the fingers), proc px, and those paths.
+  std::array<cv::Point2f, kGapCount> gaps;
+  std::array<std::vector<cv::Point2f>, kGapCount> web_paths;
   // The traced boundaries of each long finger (thumb: empty), proc px, for overlays and tests.
   std::array<std::vector<cv::Point2f>, kFingerCount> left_boundary, right_boundary;
 };
