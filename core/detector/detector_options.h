@@ -79,18 +79,24 @@ struct JointOptions {
   double thumb_mcp_fw = 2.70;  // thumb tip->MCP along its centre line, FW
 };
 
+// Plausibility of the detected hand. Finger lengths are tip-to-MCP distances of the detected
+// joints; the ranges are anatomical, several standard deviations wide around the person-made 11k
+// labels in
+// ../shared/data (index/middle 0.89 +- 0.03, ring/middle 0.94 +- 0.02, little/middle 0.74 +- 0.04,
+// middle 5.3 +- 0.4 FW, neighbouring MCPs at least 0.74 FW apart), so that a hand is refused when a
+// joint is misplaced, not for its build.
 struct VerificationOptions {
   bool enabled = true;
   double joint_outside_tolerance_fw = 0.25;  // how far outside the hand area a joint may lie, FW
   double min_mcp_separation_fw = 0.45;       // neighbouring MCPs closer than this overlap, FW
   double max_finger_spread_deg = 75.0;       // widest angle between neighbouring long fingers
-  std::array<double, 2> little_to_middle = {0.45, 0.95};  // plausible length ratio range
-  std::array<double, 2> index_to_middle = {0.65, 1.15};
-  std::array<double, 2> ring_to_middle = {0.70, 1.15};
+  std::array<double, 2> little_to_middle = {0.55, 0.92};  // plausible tip-to-MCP length ratios
+  std::array<double, 2> index_to_middle = {0.72, 1.05};
+  std::array<double, 2> ring_to_middle = {0.82, 1.08};
   std::array<double, 2> finger_width_ratio = {0.55, 1.8};  // each finger width / median width
-  std::array<double, 2> middle_length_fw = {2.2, 7.0};     // middle finger length L in FW
-  std::array<double, 2> tip_distance_r = {1.2, 6.0};       // tip to palm centre, in palm radii
-  std::array<double, 2> mcp_distance_r = {0.2, 3.0};       // MCP to palm centre, in palm radii
+  std::array<double, 2> middle_length_fw = {3.5, 7.5};     // middle finger tip to MCP, FW
+  std::array<double, 2> tip_distance_r = {1.0, 5.0};       // tip to palm centre, in palm radii
+  std::array<double, 2> mcp_distance_r = {0.0, 2.2};       // MCP to palm centre, in palm radii
 };
 
 struct DetectorOptions {

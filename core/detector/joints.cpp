@@ -20,64 +20,77 @@ Keypoint kp(cv::Point2f p, float c) {
   return {p, std::clamp(c, 0.f, 1.f), true};
 }
 
-// The PIP on its dorsal skin creases. Along the finger's centre line, the grey level averaged
-// across the middle of the finger shows each knuckle as a band of thin dark creases on a broader
-// darker patch of wrinkled skin: the evidence E(s) is the darkness of s against its neighbours at
-// both scales (0.12 and 0.35 finger widths), in units of its own robust spread along the finger.
-// The PIP maximises E(s) + E(dip_ratio s) / 2 (the DIP's creases lie at a fixed fraction of the
-// tip-to-PIP distance) minus the log of a Gaussian prior around `prior` with a spread of
-// `prior_sd`. Returns the tip-to-PIP distance, px; `prior` when the profile is flat (no texture).
-float pipOnCreases(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float prior, float fw,
-                   float prior_sd, float dip_ratio, float lo, float hi) {
-  if (grey.empty() || prior_sd <= 0.f || hi <= lo) return prior;
-  const float step = 1.f;
-  const float from = std::max(1.f, 0.3f * fw), to = hi + 0.5f * fw;
-  const int n = static_cast<int>((to - from) / step) + 1;
-  if (n < 8) return prior;
+// Evidence of a knuckle's dorsal skin creases along a finger's centre line. The grey level
+// averaged across the middle of the finger shows each knuckle as a band of thin dark creases on a
+// broader darker patch of wrinkled skin: E(s) is the darkness at distance s from the tip against
+// its neighbours at both scales (0.12 and 0.35 finger widths), in units of its own robust spread
+// along the finger (0 everywhere when the profile is flat).
+struct CreaseProfile {
+  float from = 0.f, step = 1.f;
+  std::vector<float> e;  // normalised evidence per level
+  float at(float dist) const {
+    const float x = (dist - from) / step;
+    const int i = static_cast<int>(std::floor(x));
+    if (i < 0 || i + 1 >= static_cast<int>(e.size())) return 0.f;
+    const float f = x - static_cast<float>(i);
+    return (1.f - f) * e[i] + f * e[i + 1];
+  }
+};
+
+CreaseProfile creaseProfile(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float fw,
+                            float to) {
+  CreaseProfile p;
+  p.from = std::max(1.f, 0.3f * fw);
+  const int n = static_cast<int>((to - p.from) / p.step) + 1;
+  if (grey.empty() || n < 8) return p;
   const cv::Point2f q = perp(dir);
   const float hw = std::max(1.f, 0.3f * fw);
   std::vector<float> m(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const cv::Point2f c = tip + (from + step * static_cast<float>(i)) * dir;
+    const cv::Point2f c = tip + (p.from + p.step * static_cast<float>(i)) * dir;
     float sum = 0.f;
     int cnt = 0;
     for (float t = -hw; t <= hw; t += 1.f, ++cnt) sum += sampleBilinear(grey, c + t * q);
     m[i] = sum / static_cast<float>(std::max(1, cnt));
   }
-  const int d1 = std::max(1, static_cast<int>(std::lround(0.12f * fw / step)));
-  const int d2 = std::max(2, static_cast<int>(std::lround(0.35f * fw / step)));
-  const int sm = std::max(1, static_cast<int>(std::lround(0.08f * fw / step)));
+  const int d1 = std::max(1, static_cast<int>(std::lround(0.12f * fw / p.step)));
+  const int d2 = std::max(2, static_cast<int>(std::lround(0.35f * fw / p.step)));
+  const int sm = std::max(1, static_cast<int>(std::lround(0.08f * fw / p.step)));
   auto at = [&](int i) { return m[std::clamp(i, 0, n - 1)]; };
-  std::vector<float> e(static_cast<std::size_t>(n)), es(e.size());
+  std::vector<float> e(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     e[i] = 0.5f * (at(i - d1) + at(i + d1)) - at(i) + 0.5f * (at(i - d2) + at(i + d2)) - at(i);
+  p.e.resize(e.size());
   for (int i = 0; i < n; ++i) {
     float v = 0.f;
     int cnt = 0;
     for (int j = std::max(0, i - sm); j <= std::min(n - 1, i + sm); ++j, ++cnt) v += e[j];
-    es[i] = v / static_cast<float>(cnt);
+    p.e[i] = v / static_cast<float>(cnt);
   }
-  std::vector<float> sorted = es;
+  std::vector<float> sorted = p.e;
   std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
   const float med = sorted[n / 2];
   for (auto& v : sorted) v = std::abs(v - med);
   std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
   const float sigma = 1.4826f * sorted[n / 2];
-  if (sigma < 0.05f) return prior;
-  auto evidence = [&](float dist) {
-    const float x = (dist - from) / step;
-    const int i = static_cast<int>(std::floor(x));
-    if (i < 0 || i + 1 >= n) return 0.f;
-    const float f = x - static_cast<float>(i);
-    return ((1.f - f) * es[i] + f * es[i + 1] - med) / sigma;
-  };
+  for (auto& v : p.e) v = sigma < 0.05f ? 0.f : (v - med) / sigma;
+  return p;
+}
+
+// The PIP (or the thumb's IP) on the creases: maximises E(s) + E(dip_ratio s) / 2 (the DIP's
+// creases lie at a fixed fraction of the tip-to-PIP distance; 0 = no such term) minus the log of a
+// Gaussian prior around `prior` with a spread of `prior_sd`, over [lo, hi]. Returns the distance
+// from the tip, px, and its score.
+std::pair<float, float> pipOnCreases(const CreaseProfile& p, float prior, float prior_sd,
+                                     float dip_ratio, float lo, float hi) {
   float best = -1e9f, best_s = prior;
   for (float sv = lo; sv <= hi; sv += 0.5f) {
     const float z = (sv - prior) / prior_sd;
-    const float score = evidence(sv) + 0.5f * evidence(dip_ratio * sv) - 0.5f * z * z;
+    const float score =
+        p.at(sv) + (dip_ratio > 0.f ? 0.5f * p.at(dip_ratio * sv) : 0.f) - 0.5f * z * z;
     if (score > best) best = score, best_s = sv;
   }
-  return best_s;
+  return {best_s, best};
 }
 
 // The first outline point, walking from contour index `from` in direction `step`, at least
@@ -199,19 +212,41 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   // place is given in finger widths.
   std::array<float, kFingerCount> pip_dist{};
   float fw = fw0;
+  const float sd = static_cast<float>(options.crease_search_fw);
   for (int iter = 0; iter < 2; ++iter) {
+    // The four PIPs together: each finger's expected tip-to-PIP distance is scaled by one common
+    // factor k for the hand (its own finger width and build), so that creases found clearly on
+    // some fingers pull a finger without a clear crease (or with a stronger one elsewhere) to its
+    // proportionate place. k has a prior spread of 0.12 (the finger width's error); each finger
+    // keeps its own spread `sd` around k times its expectation.
+    std::array<CreaseProfile, kFingerCount> prof;
+    std::array<float, kFingerCount> prior{};
     for (int f = 1; f < kFingerCount; ++f) {
       const int li = f - 1;
-      float prior = static_cast<float>(options.pip_fw[li]) * fw;
-      if (open[f]) prior = 0.5f * (prior + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
-      pip_dist[f] = options.crease_search_fw > 0.0
-                        ? pipOnCreases(grey, tips[f], axes[f].dir, prior, fw,
-                                       static_cast<float>(options.crease_search_fw) * fw,
-                                       static_cast<float>(options.dip_of_pip[li]),
-                                       prior - 1.2f * fw, prior + 1.2f * fw)
-                        : prior;
-      widths[f] = bands[f].valid ? bands[f].widthAt(pip_dist[f] + band_shift[f]) : 0.f;
+      prior[f] = static_cast<float>(options.pip_fw[li]) * fw;
+      if (open[f])
+        prior[f] = 0.5f * (prior[f] + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
+      if (sd > 0.f) prof[f] = creaseProfile(grey, tips[f], axes[f].dir, fw, 1.5f * prior[f] + fw);
     }
+    if (sd > 0.f) {
+      float best_total = -1e9f;
+      for (float k = 0.75f; k <= 1.35f; k += 0.01f) {
+        float total = -0.5f * ((k - 1.f) / 0.12f) * ((k - 1.f) / 0.12f);
+        std::array<float, kFingerCount> at{};
+        for (int f = 1; f < kFingerCount; ++f) {
+          const float c = k * prior[f];
+          const auto [pos, score] =
+              pipOnCreases(prof[f], c, sd * fw, static_cast<float>(options.dip_of_pip[f - 1]),
+                           c - 3.5f * sd * fw, c + 3.5f * sd * fw);
+          at[f] = pos, total += score;
+        }
+        if (total > best_total) best_total = total, pip_dist = at;
+      }
+    } else {
+      pip_dist = prior;
+    }
+    for (int f = 1; f < kFingerCount; ++f)
+      widths[f] = bands[f].valid ? bands[f].widthAt(pip_dist[f] + band_shift[f]) : 0.f;
     // FW is the middle finger's width across its PIP; failing that, the others' scaled to it.
     float next = widths[2];
     if (!(next > 0.5f * fw && next < 1.6f * fw)) {
@@ -289,14 +324,13 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
       if (cv::norm(tip - tip0) > 0.5f * tw) tip = tip0;
     }
     const float ip_prior = static_cast<float>(options.thumb_ip_fw) * fw;
-    const float ip =
-        options.crease_search_fw > 0.0
-            ? pipOnCreases(grey, bd.valid ? bd.tip + dot(tip - bd.tip, d) * d : tip, d, ip_prior,
-                           fw, static_cast<float>(options.crease_search_fw) * fw, 0.f,
-                           ip_prior - 0.8f * fw, ip_prior + 0.8f * fw)
-            : ip_prior;
-    // The IP lies on the band's axis, `ip` beyond the level of the tip.
+    // The IP lies on the band's axis, `ip` beyond the level of the tip, on its creases.
     const cv::Point2f axis_tip = bd.valid ? bd.tip + dot(tip - bd.tip, d) * d : tip;
+    const float ip =
+        sd > 0.f ? pipOnCreases(creaseProfile(grey, axis_tip, d, fw, ip_prior + 1.5f * fw),
+                                ip_prior, sd * fw, 0.f, ip_prior - 0.8f * fw, ip_prior + 0.8f * fw)
+                       .first
+                 : ip_prior;
     const cv::Point2f ip_pos = axis_tip + ip * d;
     const float ip_to_mcp =
         std::max(0.2f * fw, static_cast<float>(options.thumb_mcp_fw) * fw - ip_prior);

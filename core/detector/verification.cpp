@@ -60,11 +60,13 @@ std::vector<Reason> verifyHand(const JointsResult& joints, const HandFrame& fram
       add(Reason::FingerSpreadImplausible);
   }
 
-  // Finger length proportions against the middle finger, and the middle finger against its width.
-  const double middle = fingers[2].length_px;
-  if (middle <= 0 || !within(fingers[1].length_px / middle, options.index_to_middle) ||
-      !within(fingers[3].length_px / middle, options.ring_to_middle) ||
-      !within(fingers[4].length_px / middle, options.little_to_middle) ||
+  // Finger length proportions (tip to MCP) against the middle finger, and the middle finger
+  // against the finger width.
+  auto length = [&](int f) { return cv::norm(fingers[f].tip.pos - fingers[f].mcp.pos); };
+  const double middle = length(2);
+  if (middle <= 0 || !within(length(1) / middle, options.index_to_middle) ||
+      !within(length(3) / middle, options.ring_to_middle) ||
+      !within(length(4) / middle, options.little_to_middle) ||
       !within(middle / std::max(fw, 1e-6), options.middle_length_fw))
     add(Reason::FingerLengthImplausible);
 
