@@ -27,18 +27,22 @@ void traceBoundary(const std::vector<float>& crease, const std::vector<unsigned 
                    int levels, int J, int side, float fw, std::vector<float>& offset,
                    std::vector<unsigned char>& free_edge) {
   const int width = 2 * J + 1;
-  const int jmin = std::max(1, static_cast<int>(std::lround(0.2f * fw)));  // closest to the centre
+  const int jmin = 1;               // the axis may start off-centre: a boundary may lie close to it
   const int states = J - jmin + 1;  // state m: offset side * (jmin + m)
-  const float edge_strength = 20.f, lambda = 1.5f, pull = 6.f / fw;
+  const float edge_strength = 20.f, lambda = 1.5f, pull = 6.f / fw, crossed_free = 4.f;
   const float expected = 0.5f * fw;
   std::vector<float> score(static_cast<std::size_t>(states)), next(score.size());
   std::vector<int> back(static_cast<std::size_t>(levels * states), 0);
   std::vector<int> edge_at(static_cast<std::size_t>(levels), -1);
+  // A boundary is the first line out from the axis: a state beyond a crease at least as strong as
+  // its own pays for having crossed it (a neighbour's far edge is not this finger's boundary).
+  std::vector<float> crossed(static_cast<std::size_t>(states));
   auto evidence = [&](int i, int m, int edge) {
     if (edge >= 0 && m > edge) return -1e6f;  // beyond the outline
     const int j = J + side * (jmin + m);
     float e = m == edge ? edge_strength : crease[i * width + j];
     e -= pull * std::abs(static_cast<float>(jmin + m) - expected);
+    e -= std::max(0.f, crossed[m] - crossed_free);
     return e;
   };
   for (int i = 0; i < levels; ++i) {
@@ -52,6 +56,13 @@ void traceBoundary(const std::vector<float>& crease, const std::vector<unsigned 
       }
     }
     edge_at[i] = edge;
+    // The strongest crease between the axis and each state (excluding the state's own line).
+    float strongest = 0.f;
+    for (int m = 0; m < states; ++m) {
+      crossed[m] = strongest;
+      // A line a few px wide is one line: only what lies more than 2 px inside counts as crossed.
+      if (m >= 2) strongest = std::max(strongest, crease[i * width + J + side * (jmin + m - 2)]);
+    }
     for (int m = 0; m < states; ++m) {
       float best = -1e9f;
       int arg = m;

@@ -159,7 +159,10 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     bases[f] = base;
     // The finger's band: both boundaries (outline or crease to the neighbour) followed from the
     // tip towards the palm give its axis and its width profile.
-    bands[f] = traceFingerBand(grey, frame.hand_mask, tip0, dir0, fw0, len0);
+    // Where the finger touches a neighbour its notch lies near the tips and says nothing about its
+    // length: fit the axis over a typical finger's length instead.
+    bands[f] = traceFingerBand(grey, frame.hand_mask, tip0, dir0, fw0,
+                               touching ? std::max(len0, 3.5f * fw0) : len0);
     const int window = std::max(2, static_cast<int>(0.8f * fw0));
     if (bands[f].valid) {
       axes[f] = {bands[f].tip, bands[f].dir, static_cast<int>(bands[f].s.size())};

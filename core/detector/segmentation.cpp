@@ -10,8 +10,9 @@ namespace fj::core {
 
 int processingScale(int frame_width, const SegmentationOptions& options) {
   const double ratio = static_cast<double>(frame_width) / options.processing_width_px;
-  // Round so that the processing width stays within [0.67, 1.33] of the target where possible.
-  return std::max(1, static_cast<int>(std::floor(ratio + 0.25)));
+  // The nearest integer factor: the processing width stays within [0.67, 1.33] of the target
+  // where possible.
+  return std::max(1, static_cast<int>(std::lround(ratio)));
 }
 
 cv::Mat decimate(const cv::Mat& bgr, int scale) {

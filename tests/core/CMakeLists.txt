@@ -1,6 +1,8 @@
 fj_add_gtest(fj_core_tests
   SOURCES
     detector_options_test.cpp
+    detector_test.cpp
+    synthetic_hand.cpp
   LIBS fj_core)
 
 fj_add_gtest(fj_io_tests
