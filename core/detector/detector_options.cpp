@@ -50,6 +50,9 @@ const std::vector<ParameterInfo>& table() {
                "chromaticity",
                "Colour change that marks a pixel as hand even without a large "
                "intensity change (0 switches it off)"),
+      FJ_PARAM(segmentation.chroma_noise_factor, "segmentation.chroma_noise_factor", T::Real, 0.0,
+               50.0, "sigma",
+               "The colour change must also exceed this many noise sigmas of the chromaticity"),
       FJ_PARAM(segmentation.core_ratio_threshold, "segmentation.core_ratio_threshold", T::Real,
                1.01, 8.0, "ratio",
                "A channel ratio beyond this marks certain hand (seed of the boundary refinement)"),

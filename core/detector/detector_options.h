@@ -21,9 +21,10 @@ struct SegmentationOptions {
   double ratio_offset = 6.0;  // grey levels added to a and b before the ratio (dark-table noise)
   double min_change = 30.0;   // summed |a-b| of the changed channels that makes a pixel hand
   double noise_factor = 6.0;  // min_change is raised to this many noise sigmas of the frame
-  double chroma_threshold = 0.055;  // change of chromaticity (r,g,b)/sum that also marks a pixel
-                                    // as hand: catches nails and pale skin on a white table that
-                                    // differ in colour but hardly in intensity (shadows do not)
+  double chroma_threshold = 0.055;   // change of chromaticity (r,g,b)/sum that also marks a pixel
+                                     // as hand: catches nails and pale skin on a white table that
+                                     // differ in colour but hardly in intensity (shadows do not)
+  double chroma_noise_factor = 3.0;  // ... and by this many noise sigmas of the chromaticity
   double core_ratio_threshold =
       1.6;                        // a channel ratio beyond this marks certain hand: the seed of the
                                   // boundary refinement (shadows and pale nails stay below it)

@@ -60,6 +60,12 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
   const unsigned short* t = lut.data();
   r.core_mask.create(h, w, CV_8U);
   const int chroma_min_sum = 3 * 40;  // chromaticity of very dark pixels is only noise
+  // Sensor noise moves a channel's chromaticity by about sigma / S (S the pixel's summed grey
+  // levels): the chromaticity change must also exceed chroma_noise_factor times that, or a noisy
+  // dark table turns into speckle. In the fixed-point test below: |d| * 1024 > factor sigma 1024
+  // Sa, with d = a_c Sb - b_c Sa.
+  const long long chroma_noise =
+      std::llround(options.chroma_noise_factor * table.noise_sigma * 1024.0);
 
   for (int y = 0; y < h; ++y) {
     const auto* a = small_bgr.ptr<unsigned char>(y);
@@ -77,7 +83,7 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
       if (!fg && chroma_k > 0) {
         const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
         if (sa >= chroma_min_sum && sb >= chroma_min_sum) {
-          const long long lim = chroma_k * sa * sb;
+          const long long lim = std::max(chroma_k * sb, chroma_noise) * sa;
           for (int c = 0; c < 3 && !fg; ++c) {
             const long long d =
                 static_cast<long long>(a[c] + off) * sb - static_cast<long long>(b[c] + off) * sa;

@@ -80,6 +80,7 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
   const cv::Scalar crease = skin * 0.80;
   const cv::Scalar separation = skin * 0.68;
   cv::Mat img(o.size, CV_8UC3, table);
+  h.mask = cv::Mat::zeros(o.size, CV_8U);
 
   // Long fingers: index, middle, ring, little (label medians: tip-to-MCP and tip-to-PIP in FW).
   const std::array<float, 4> tip_mcp = {4.62f, 5.27f, 4.97f, 3.78f};
@@ -113,15 +114,16 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
                          fw * (c[1] + r * static_cast<float>(std::sin(t)))));
       }
     fillPoly16(img, poly, skin);
+    fillPoly16(h.mask, poly, cv::Scalar(255));
   }
   if (o.forearm) {
     // Narrower than the palm, long enough to leave the image whatever the rotation.
     const float half = 1.55f, x0 = -0.35f;
-    fillPoly16(
-        img,
-        {P(fw * (x0 - half), fw * (palm_top + 0.5f)), P(fw * (x0 + half), fw * (palm_top + 0.5f)),
-         P(fw * (x0 + half), -2000.f), P(fw * (x0 - half), -2000.f)},
-        skin);
+    const std::vector<cv::Point2f> arm = {
+        P(fw * (x0 - half), fw * (palm_top + 0.5f)), P(fw * (x0 + half), fw * (palm_top + 0.5f)),
+        P(fw * (x0 + half), -2000.f), P(fw * (x0 - half), -2000.f)};
+    fillPoly16(img, arm, skin);
+    fillPoly16(h.mask, arm, cv::Scalar(255));
     h.wrist = P(fw * x0, fw * palm_top);
   }
   for (int i = 0; i < 4; ++i) {
@@ -129,13 +131,16 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
     const cv::Point2f dl = unit(angle[i]);  // local direction towards the tip
     const cv::Point2f mcp_local(fw * mcp_x[i], fw * mcp_y[i]);
     const cv::Point2f tip_local = mcp_local + fw * tip_mcp[i] * dl;
-    const cv::Point2f pip_local = tip_local - fw * tip_pip[i] * dl;
+    const float shift = f == 2 ? static_cast<float>(o.crease_offset_fw) : 0.f;
+    const cv::Point2f pip_local = tip_local - fw * (tip_pip[i] + shift) * dl;
     h.mcp[f] = P(mcp_local.x, mcp_local.y);
     h.tip[f] = P(tip_local.x, tip_local.y);
     h.pip[f] = P(pip_local.x, pip_local.y);
     const cv::Point2f d = D(dl);
     const float w = fw * width[i];
+    if (f == 4 && !o.little_finger) continue;
     drawCapsule(img, h.mcp[f] - 0.3f * fw * d, h.tip[f] - 0.5f * w * d, w, skin);
+    drawCapsule(h.mask, h.mcp[f] - 0.3f * fw * d, h.tip[f] - 0.5f * w * d, w, cv::Scalar(255));
   }
   // Thumb: out to the side and down from the palm's corner; tip-to-IP 1.37 FW, tip-to-MCP 2.7 FW.
   {
@@ -149,6 +154,7 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
     const cv::Point2f d = D(dl);
     const float w = 1.15f * fw;
     drawCapsule(img, h.mcp[0] - 1.3f * fw * d, h.tip[0] - 0.5f * w * d, w, skin);
+    drawCapsule(h.mask, h.mcp[0] - 1.3f * fw * d, h.tip[0] - 0.5f * w * d, w, cv::Scalar(255));
     h.gap[0] = P(fw * (palm_right + 0.1f), fw * -0.5f);
   }
   // Webs: on the palm's edge between neighbouring long fingers.
@@ -163,6 +169,7 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
       const cv::Point2f q = perpOf(d);
       const float w = f == 0 ? 1.15f * fw : fw * width[f - 1];
       const float half = 0.32f * w;
+      if (f == 4 && !o.little_finger) continue;
       for (float off : {-0.09f, 0.09f}) {
         const cv::Point2f c = h.pip[f] + off * fw * d;
         line16(img, c - half * q, c + half * q, crease, 1);

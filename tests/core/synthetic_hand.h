@@ -23,11 +23,15 @@ struct SyntheticHandOptions {
   double finger_width = 28.0;  // FW, px
   double noise_sigma = 1.5;    // Gaussian sensor noise, grey levels
   cv::Point2f centre{200.f, 105.f};  // the middle finger's MCP at angle 0
+  double crease_offset_fw = 0.0;     // the middle finger's PIP (creases and truth) moved towards
+                                     // the palm by this many FW from its proportionate place
+  bool little_finger = true;         // false: drawn without its little finger
 };
 
 struct SyntheticHand {
   cv::Mat image;       // BGR8
   cv::Mat background;  // the empty table, BGR8, with its own noise
+  cv::Mat mask;        // CV_8U, 255 where hand or forearm was drawn
   std::array<cv::Point2f, core::kFingerCount> tip, pip, mcp;  // thumb: pip is its IP
   std::array<cv::Point2f, core::kGapCount> gap;               // webs: thumb-index .. ring-little
   cv::Point2f wrist;                                          // middle of the wrist line
