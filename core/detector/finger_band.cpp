@@ -23,9 +23,9 @@ float interp(const std::vector<float>& s, const std::vector<float>& v, float at)
 // response on the last hand sample before the outline, nothing allowed beyond the outline. Moving
 // sideways costs `lambda` per px; a weak pull towards half the expected width keeps the boundary
 // from wandering into the finger where no line is visible.
-void traceBoundary(const std::vector<float>& crease, const std::vector<unsigned char>& inside,
-                   int levels, int J, int side, float fw, std::vector<float>& offset,
-                   std::vector<unsigned char>& free_edge) {
+float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned char>& inside,
+                    int levels, int J, int side, float fw, std::vector<float>& offset,
+                    std::vector<unsigned char>& free_edge) {
   const int width = 2 * J + 1;
   const int jmin = 1;               // the axis may start off-centre: a boundary may lie close to it
   const int states = J - jmin + 1;  // state m: offset side * (jmin + m)
@@ -82,6 +82,7 @@ void traceBoundary(const std::vector<float>& crease, const std::vector<unsigned 
     score.swap(next);
   }
   int m = static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
+  const float total = score[m];
   offset.assign(static_cast<std::size_t>(levels), 0.f);
   free_edge.assign(static_cast<std::size_t>(levels), 0);
   for (int i = levels - 1; i >= 0; --i) {
@@ -91,6 +92,7 @@ void traceBoundary(const std::vector<float>& crease, const std::vector<unsigned 
     free_edge[i] = at_edge ? 1 : 0;
     m = back[i * states + m];
   }
+  return total;
 }
 
 }  // namespace
@@ -130,6 +132,30 @@ FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f
   const float fit_to = std::max(from + 3.f, std::min(options.fit_to_fw * fw, length));
   std::vector<float> g, crease;
   std::vector<unsigned char> inside;
+  {
+    // A tip on the outer corner of a cap (a touching finger's) puts the first level's centre near
+    // the outline: start half a finger width inside it (or in the middle of a narrower run).
+    const cv::Point2f q = perp(band.dir), c = band.tip + from * band.dir;
+    int j0 = 0;
+    if (!inMask(mask, c))
+      for (int j = 1; j <= J && j0 == 0; ++j)
+        j0 = inMask(mask, c + static_cast<float>(j) * q)   ? j
+             : inMask(mask, c - static_cast<float>(j) * q) ? -j
+                                                           : 0;
+    const cv::Point2f c0 = c + static_cast<float>(j0) * q;
+    int left = 0, right = 0;
+    while (left < J && inMask(mask, c0 - static_cast<float>(left + 1) * q)) ++left;
+    while (right < J && inMask(mask, c0 + static_cast<float>(right + 1) * q)) ++right;
+    const float half = 0.5f * fw;
+    float shift = static_cast<float>(j0);
+    if (static_cast<float>(left + right) < fw)
+      shift += 0.5f * static_cast<float>(right - left);
+    else if (static_cast<float>(left) < half)
+      shift += half - static_cast<float>(left);
+    else if (static_cast<float>(right) < half)
+      shift -= half - static_cast<float>(right);
+    band.tip += shift * q;
+  }
   for (int iter = 0; iter <= options.iterations; ++iter) {
     const cv::Point2f d = band.dir, q = perp(d);
     int levels = static_cast<int>((to - from) / band.step) + 1;
@@ -155,8 +181,9 @@ FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f
       for (int j = k; j + k < width; ++j)
         crease[i * width + j] =
             0.5f * (g[i * width + j - k] + g[i * width + j + k]) - g[i * width + j];
-    traceBoundary(crease, inside, levels, J, -1, fw, band.left, band.left_free);
-    traceBoundary(crease, inside, levels, J, +1, fw, band.right, band.right_free);
+    band.score = (traceBoundary(crease, inside, levels, J, -1, fw, band.left, band.left_free) +
+                  traceBoundary(crease, inside, levels, J, +1, fw, band.right, band.right_free)) /
+                 static_cast<float>(levels);
     band.s.resize(static_cast<std::size_t>(levels));
     for (int i = 0; i < levels; ++i) band.s[i] = from + static_cast<float>(i) * band.step;
     if (iter == options.iterations) break;
@@ -190,6 +217,20 @@ FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f
   }
   band.valid = true;
   return band;
+}
+
+FingerBand traceFingerBandFrom(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f tip0,
+                               const std::vector<cv::Point2f>& directions, float fw, float length,
+                               const FingerBandOptions& options) {
+  FingerBandOptions once = options;
+  once.iterations = 0;
+  float best = -1e9f;
+  cv::Point2f best_dir = directions.empty() ? cv::Point2f(0.f, 1.f) : directions.front();
+  for (const cv::Point2f& d : directions) {
+    const FingerBand b = traceFingerBand(grey, mask, tip0, d, fw, length, once);
+    if (b.valid && b.score > best) best = b.score, best_dir = d;
+  }
+  return traceFingerBand(grey, mask, tip0, best_dir, fw, length, options);
 }
 
 cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_index, int window,

@@ -22,6 +22,7 @@ struct FingerBand {
   std::vector<float> s;            // level: distance from `tip` along `dir`, px
   std::vector<float> left, right;  // boundary offsets across the axis at each level, px
   std::vector<unsigned char> left_free, right_free;  // 1 where that boundary is the outline
+  float score = 0.f;  // boundary evidence per level of the last trace (crease grey levels)
 
   // Width (right - left) and centre offset ((left + right) / 2) interpolated at level `at`; 0 when
   // `at` lies outside the traced levels.
@@ -48,6 +49,12 @@ struct FingerBandOptions {
 FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f tip0,
                            cv::Point2f dir0, float fw, float length,
                            const FingerBandOptions& options = {});
+
+// The same from several initial directions: each is traced once, the one whose boundaries show the
+// strongest evidence is refined. For fingers whose direction is uncertain (touching neighbours).
+FingerBand traceFingerBandFrom(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f tip0,
+                               const std::vector<cv::Point2f>& directions, float fw, float length,
+                               const FingerBandOptions& options = {});
 
 // The distal end of a finger on its axis (the line through `point` along `dir`, unit, towards the
 // palm): the most distal crossing of that line with the outline among the contour points within

@@ -100,7 +100,9 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
     for (const auto& d : defects) {
       const double depth = d[3] / 256.0;
       if (depth < 0.12 * size_scale) continue;
-      side += depth * dot(cv::Point2f(contour[d[2]]) - c0, e1);
+      // Each deep gap votes with its depth for its side: three or four gaps between the long
+      // fingers lie beyond the centre, the thumb's web (deep, but one) often behind it.
+      side += dot(cv::Point2f(contour[d[2]]) - c0, e1) > 0 ? depth : -depth;
       weight += depth;
     }
     if (weight <= 0.0) {
@@ -146,12 +148,24 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
   const double palm_width = smooth[palm_bin];
   double wrist_u = umin - 1.0;
   if (f.forearm_at_border && palm_bin > 2) {
-    const int margin = std::max(2, half);
-    int wrist_bin = -1;
+    // Slabs that still hold the image edge are cut short by it (a tilted forearm): the wrist lies
+    // beyond them.
+    int margin = std::max(2, half);
+    {
+      const auto [a, b] = runs[arm_run];
+      for (int k = a;; k = (k + 1) % n) {
+        const int bin = static_cast<int>(dot(cv::Point2f(contour[k]) - c0, e1) - umin);
+        margin = std::max(margin, bin + half + 1);
+        if (k == b) break;
+      }
+    }
     double best = palm_width;
+    for (int i = margin; i < palm_bin; ++i) best = std::min(best, smooth[i]);
+    // The wrist is the distal end of the narrowest stretch (a forearm of even width is narrow all
+    // along); a narrowing with more object beyond it (towards the arm end) is a wrist.
+    int wrist_bin = -1;
     for (int i = margin; i < palm_bin; ++i)
-      if (smooth[i] < best) best = smooth[i], wrist_bin = i;
-    // A narrowing with more object beyond it (towards the arm end) is a wrist.
+      if (smooth[i] <= 1.03 * best) wrist_bin = i;
     if (wrist_bin > margin && best < options.wrist_width_ratio * palm_width) {
       wrist_u = umin + wrist_bin;
       f.wrist_cut = true;

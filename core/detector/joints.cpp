@@ -161,8 +161,22 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     // tip towards the palm give its axis and its width profile.
     // Where the finger touches a neighbour its notch lies near the tips and says nothing about its
     // length: fit the axis over a typical finger's length instead.
-    bands[f] = traceFingerBand(grey, frame.hand_mask, tip0, dir0, fw0,
-                               touching ? std::max(len0, 3.5f * fw0) : len0);
+    if (touching) {
+      // Which way the finger points is uncertain: try the hand's axis, turned either way, the
+      // direction of the palm centre and of the gaps; keep the best-supported band.
+      const cv::Point2f a = -frame.axis_main;
+      const float r = static_cast<float>(10.0 * CV_PI / 180.0);
+      const float c = std::cos(r), sn = std::sin(r);
+      const std::vector<cv::Point2f> dirs = {a,
+                                             {c * a.x - sn * a.y, sn * a.x + c * a.y},
+                                             {c * a.x + sn * a.y, -sn * a.x + c * a.y},
+                                             normalized(frame.palm_centre - tip0),
+                                             normalized(base - tip0)};
+      bands[f] =
+          traceFingerBandFrom(grey, frame.hand_mask, tip0, dirs, fw0, std::max(len0, 3.5f * fw0));
+    } else {
+      bands[f] = traceFingerBand(grey, frame.hand_mask, tip0, dir0, fw0, len0);
+    }
     const int window = std::max(2, static_cast<int>(0.8f * fw0));
     if (bands[f].valid) {
       axes[f] = {bands[f].tip, bands[f].dir, static_cast<int>(bands[f].s.size())};
