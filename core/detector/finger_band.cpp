@@ -1,6 +1,7 @@
 #include "detector/finger_band.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "detector/geometry_util.h"
@@ -298,13 +299,21 @@ std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Po
   int end = 0, bright = 0;
   for (int si = 0; si < steps; ++si) {
     const cv::Point2f c = start + static_cast<float>(si) * u + static_cast<float>(path[si] - J) * q;
-    const float side = 0.5f * (sampleBilinear(grey, c - static_cast<float>(J) * q) +
-                               sampleBilinear(grey, c + static_cast<float>(J) * q));
+    // The skin beside the line: the brighter samples out to J on either side (a knuckle's crease
+    // may reach the line on one side or both).
+    std::array<float, 8> sv{};
+    for (int t = 0; t < 4; ++t) {
+      const float off = static_cast<float>(J) * (0.55f + 0.15f * static_cast<float>(t));
+      sv[2 * t] = sampleBilinear(grey, c - off * q);
+      sv[2 * t + 1] = sampleBilinear(grey, c + off * q);
+    }
+    std::nth_element(sv.begin(), sv.begin() + 5, sv.end());
+    const float side = sv[5];
     const float v = g[si * width + path[si]];
     if (side > 1.f && v < max_ratio * side) {
       end = si, bright = 0;
-    } else if (++bright >= fade) {
-      break;
+    } else if (++bright >= fade && static_cast<float>(si) > 0.3f * fw) {
+      break;  // (between two round tips the notch opens onto the table before the crease begins)
     }
   }
   for (int si = 1; si <= end; ++si)

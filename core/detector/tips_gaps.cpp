@@ -145,10 +145,13 @@ BayShape bayShape(const std::vector<cv::Point2f>& contour, int ka, int kb) {
 // programming, O(N^2) per thumb end for N candidates.
 std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
                                   const std::vector<TipCandidate>& cand, cv::Point2f palm, double R,
-                                  double fw) {
+                                  double fw, int thumb_end_only, double* cost_out) {
   const int n = static_cast<int>(cand.size());
   auto rho = [&](int i) { return cv::norm(cand[i].pos - palm) / R; };
+  // A long fingertip lies at least kMinLongTipRho palm radii from the palm centre (in the labels
+  // the little finger's tip does at 1.6 and more): nearer, a cap is a corner of the palm.
   auto unary = [&](int i, bool thumb) {
+    if (!thumb && rho(i) < kMinLongTipRho) return 1e18;
     const double min_rho = thumb ? 1.05 : 1.5;
     return -cand[i].turn / CV_PI + cand[i].cost + 2.0 * std::max(0.0, min_rho - rho(i));
   };
@@ -187,9 +190,10 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
       if (before ? cand[m].last < cand[i].first : cand[m].first > cand[i].last) c += leftOut(m);
     return c;
   };
-  double best_cost = 1e18;
-  std::array<int, 5> best{0, 1, 2, 3, 4};
+  double best_cost = 1e17;
+  std::array<int, 5> best{-1, -1, -1, -1, -1};
   for (int thumb_end = 0; thumb_end < 2; ++thumb_end) {
+    if (thumb_end_only >= 0 && thumb_end != thumb_end_only) continue;
     auto isThumb = [&](int slot) { return thumb_end == 0 ? slot == 0 : slot == 4; };
     // cost[i][j]: best cost of choosing j+1 tips, the last being candidate i.
     std::vector<std::array<double, 5>> cost(static_cast<std::size_t>(n));
@@ -200,8 +204,9 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
       for (int j = 1; j < 5; ++j)
         for (int p = 0; p < i; ++p) {
           if (cost[p][j - 1] >= 1e17) continue;
-          const double c =
-              cost[p][j - 1] + unary(i, isThumb(j)) + pair(p, i, isThumb(j - 1) || isThumb(j));
+          const double u = unary(i, isThumb(j));
+          if (u >= 1e17) continue;
+          const double c = cost[p][j - 1] + u + pair(p, i, isThumb(j - 1) || isThumb(j));
           if (c < cost[i][j]) cost[i][j] = c, from[i][j] = p;
         }
     }
@@ -217,6 +222,7 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
       }
     }
   }
+  if (cost_out) *cost_out = best_cost;
   return best;
 }
 
@@ -427,47 +433,69 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
       return a.first != b.first ? a.first < b.first : a.last < b.last;
     });
   }
-  {
-    std::vector<TipCandidate> tc;
-    for (const Cand& c : cands) tc.push_back({c.pos, c.score, c.first, c.last, c.cost});
-    const std::array<int, 5> pick = selectFiveTips(r.contour, tc, P, R, fw0);
-    std::vector<Cand> chosen;
-    for (int i : pick) chosen.push_back(cands[i]);
-    cands = std::move(chosen);
-  }
-  r.cap_width = fw0;
-
-  // Gaps: the deepest edge point between neighbouring tips, measured from the chord between them.
-  std::array<int, 4> gk{};
-  std::array<double, 4> gdepth{};
-  for (int g = 0; g < 4; ++g) {
-    const cv::Point2f a = cands[g].pos, b = cands[g + 1].pos;
-    cv::Point2f nrm = perp(normalized(b - a));
-    if (dot(nrm, P - 0.5f * (a + b)) < 0) nrm = -nrm;
-    double best = -1e9;
-    for (int k = cands[g].last + 1; k < cands[g + 1].first; ++k) {
-      const double depth = dot(r.contour[k] - a, nrm);
-      if (depth > best) best = depth, gk[g] = k;
-    }
-    gdepth[g] = best;
-    if (best <= 0.0) {
-      r.reason = Reason::GapNotFound;
-      return r;
-    }
-  }
-
-  // The thumb is the end tip set furthest apart from its neighbour (the widest angle at the palm
-  // centre) with the deepest gap: the thumb-index web reaches much nearer the palm than
-  // ring-little.
-  auto angleAt = [&](int i, int j) {
-    const cv::Point2f a = normalized(cands[i].pos - P), b = normalized(cands[j].pos - P);
-    return std::acos(std::clamp(dot(a, b), -1.f, 1.f)) + 1e-3f;
+  // The five tips for each end the thumb may be at; the thumb's own evidence decides between the
+  // two. The thumb is the end tip set furthest apart from its neighbour (the widest angle at the
+  // palm centre) with the deepest gap: the thumb-index web reaches much nearer the palm than
+  // ring-little. A choice whose thumb that evidence puts at the other end pays for it (a hand
+  // model that only fits with a palm corner as its thumb is no hand).
+  std::vector<TipCandidate> tc;
+  for (const Cand& c : cands) tc.push_back({c.pos, c.score, c.first, c.last, c.cost});
+  struct Choice {
+    bool ok = false;
+    double total = 1e18, score = 0.0;
+    std::vector<Cand> five;
+    std::array<int, 4> gk{};
+    std::array<double, 4> gdepth{};
   };
-  const double gap_first = cv::norm(r.contour[gk[0]] - P) + 1e-3,
-               gap_last = cv::norm(r.contour[gk[3]] - P) + 1e-3;
-  const double score = std::log(angleAt(0, 1) / angleAt(3, 4)) + std::log(gap_last / gap_first);
-  r.thumb_confidence = 1.0 - std::exp(-2.0 * std::abs(score));
-  const bool thumb_first = score > 0.0;
+  std::array<Choice, 2> choice;
+  bool gap_failed = false;
+  for (int end = 0; end < 2; ++end) {
+    Choice& ch = choice[end];
+    double cost = 0.0;
+    const std::array<int, 5> pick = selectFiveTips(r.contour, tc, P, R, fw0, end, &cost);
+    if (pick[0] < 0) continue;
+    for (int i : pick) ch.five.push_back(cands[i]);
+    // Gaps: the deepest edge point between neighbouring tips, measured from their chord.
+    bool gaps_ok = true;
+    for (int g = 0; g < 4 && gaps_ok; ++g) {
+      const cv::Point2f a = ch.five[g].pos, b = ch.five[g + 1].pos;
+      cv::Point2f nrm = perp(normalized(b - a));
+      if (dot(nrm, P - 0.5f * (a + b)) < 0) nrm = -nrm;
+      double best = -1e9;
+      for (int k = ch.five[g].last + 1; k < ch.five[g + 1].first; ++k) {
+        const double depth = dot(r.contour[k] - a, nrm);
+        if (depth > best) best = depth, ch.gk[g] = k;
+      }
+      ch.gdepth[g] = best;
+      gaps_ok = best > 0.0;
+    }
+    if (!gaps_ok) {
+      gap_failed = true;
+      continue;
+    }
+    auto angleAt = [&](int i, int j) {
+      const cv::Point2f u = normalized(ch.five[i].pos - P), v = normalized(ch.five[j].pos - P);
+      return std::acos(std::clamp(dot(u, v), -1.f, 1.f)) + 1e-3f;
+    };
+    const double gap_first = cv::norm(r.contour[ch.gk[0]] - P) + 1e-3,
+                 gap_last = cv::norm(r.contour[ch.gk[3]] - P) + 1e-3;
+    ch.score = std::log(angleAt(0, 1) / angleAt(3, 4)) + std::log(gap_last / gap_first);
+    const double agree = end == 0 ? ch.score : -ch.score;  // > 0: the thumb is where it was put
+    if (agree < -0.2) continue;  // its own evidence says the thumb is at the other end
+    ch.ok = true;
+    ch.total = cost + 2.0 * std::max(0.0, -agree);
+  }
+  const int end = choice[0].total <= choice[1].total ? 0 : 1;
+  if (!choice[end].ok) {
+    r.reason = gap_failed ? Reason::GapNotFound : Reason::TooFewFingertips;
+    return r;
+  }
+  cands = choice[end].five;
+  const std::array<int, 4> gk = choice[end].gk;
+  const std::array<double, 4> gdepth = choice[end].gdepth;
+  r.cap_width = fw0;
+  r.thumb_confidence = 1.0 - std::exp(-2.0 * std::abs(choice[end].score));
+  const bool thumb_first = end == 0;
   r.contour_reversed = !thumb_first;
   for (int f = 0; f < kFingerCount; ++f) {
     const int c = thumb_first ? f : kFingerCount - 1 - f;

@@ -51,11 +51,18 @@ struct TipCandidate {
   double cost = 0.0;        // prior cost of the candidate (merged pairs), half turns
 };
 
+// Nearest a long fingertip lies to the palm centre, in palm radii.
+inline constexpr double kMinLongTipRho = 1.35;
+
 // Chooses the five tips among candidates sorted by contour span (see tips_gaps.cpp). Returns the
-// indices of the chosen candidates in contour order. Needs at least five non-overlapping ones.
+// indices of the chosen candidates in contour order, or all -1 when no five of them fit a hand
+// (fewer than five non-overlapping candidates, or fewer than four far enough out for long fingers).
+// `thumb_end`: 0 the thumb is the first chosen (in contour order), 1 the last, -1 either; `cost`
+// receives the choice's cost (half turns) when not null.
 std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
                                   const std::vector<TipCandidate>& candidates, cv::Point2f palm,
-                                  double palm_radius, double finger_width);
+                                  double palm_radius, double finger_width, int thumb_end = -1,
+                                  double* cost = nullptr);
 
 // Depth of a concavity of the contour between indices ka < kb (below their chord) and its width
 // at half that depth, proc px.

@@ -4,6 +4,7 @@ fj_add_gtest(fj_core_tests
     detector_test.cpp
     hand_frame_test.cpp
     segmentation_test.cpp
+    tips_gaps_test.cpp
     synthetic_hand.cpp
   LIBS fj_core)
 

@@ -185,7 +185,7 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
   if (o.fingers_touch) {
     for (int g = 1; g < 4; ++g) {
       const float x = 0.5f * (mcp_x[g - 1] + mcp_x[g]);
-      const float y_end = std::min(mcp_y[g - 1] + tip_mcp[g - 1], mcp_y[g] + tip_mcp[g]) - 0.6f;
+      const float y_end = std::min(mcp_y[g - 1] + tip_mcp[g - 1], mcp_y[g] + tip_mcp[g]) - 0.2f;
       line16(img, P(fw * x, fw * palm_bottom), P(fw * x, fw * y_end), separation, 1);
     }
   }

@@ -1,0 +1,148 @@
+// Stage 3: fingertips, gaps, the thumb and the handedness on constructed hands.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "detector/detector.h"
+#include "detector/geometry_util.h"
+#include "detector/tips_gaps.h"
+#include "synthetic_hand.h"
+
+namespace fj::core {
+namespace {
+
+using test::drawSyntheticHand;
+using test::SyntheticHand;
+using test::SyntheticHandOptions;
+
+// Runs the stages up to the tips on a constructed hand.
+DetectionTrace traceOf(const SyntheticHand& h, const DetectorOptions& options = {}) {
+  Detector det(options);
+  DetectionTrace t;
+  det.detect(h.image, &t);
+  return t;
+}
+
+void expectTipsNear(const TipsGaps& tg, const SyntheticHand& h, double tol_fw) {
+  ASSERT_TRUE(tg.valid);
+  for (int f = 0; f < kFingerCount; ++f)
+    EXPECT_LT(cv::norm(tg.tips[f] - h.tip[f]) / h.fw, tol_fw) << "finger " << f;
+}
+
+TEST(TipsGaps, FiveTipsAndFourGapsOnASpreadHand) {
+  const auto h = drawSyntheticHand();
+  const DetectionTrace t = traceOf(h);
+  expectTipsNear(t.tips_gaps, h, 0.45);
+  EXPECT_EQ(t.tips_gaps.candidates.size(), 5u);
+  // The gaps between the long fingers lie between their tips, on the palm side.
+  for (int g = 1; g < kGapCount; ++g)
+    EXPECT_LT(cv::norm(t.tips_gaps.gaps[g] - h.gap[g]) / h.fw, 0.6) << "gap " << g;
+  EXPECT_GT(t.tips_gaps.thumb_confidence, 0.5);
+}
+
+TEST(TipsGaps, TouchingFingersStillGiveFiveTipsAndAValleyToTheWeb) {
+  SyntheticHandOptions o;
+  o.fingers_touch = true;
+  const auto h = drawSyntheticHand(o);
+  const DetectionTrace t = traceOf(h);
+  expectTipsNear(t.tips_gaps, h, 0.45);
+  // The outline's notches between touching fingers lie near the tips; the web is found along the
+  // crease between them, far towards the palm (where fingers touch the annotators' webs differ by
+  // half a finger width).
+  for (int g = 1; g < kGapCount; ++g) {
+    const cv::Point2f notch = t.tips_gaps.contour[t.tips_gaps.gap_at[g]];
+    EXPECT_GT(cv::norm(notch - h.gap[g]) / h.fw, 2.0) << "gap " << g;
+    ASSERT_GT(t.joints.web_paths[g].size(), 1u) << "gap " << g;
+    EXPECT_GT(cv::norm(t.joints.gaps[g] - notch) / h.fw, 1.5) << "gap " << g;
+    EXPECT_LT(cv::norm(t.joints.gaps[g] - h.gap[g]) / h.fw, 0.8) << "gap " << g;
+  }
+}
+
+TEST(TipsGaps, ThumbSideGivesTheHandednessAndPalmUpFlipsIt) {
+  for (bool right : {true, false}) {
+    SyntheticHandOptions o;
+    o.right_hand = right;
+    const auto h = drawSyntheticHand(o);
+    const DetectionTrace t = traceOf(h);
+    ASSERT_TRUE(t.tips_gaps.valid);
+    EXPECT_EQ(t.tips_gaps.hand, right ? Handedness::Right : Handedness::Left);
+    EXPECT_LT(cv::norm(t.tips_gaps.tips[0] - h.tip[0]) / h.fw, 0.45);  // the thumb is the thumb
+    DetectorOptions palm_up;
+    palm_up.hand_frame.palm_faces_camera = true;
+    EXPECT_EQ(traceOf(h, palm_up).tips_gaps.hand, right ? Handedness::Left : Handedness::Right);
+  }
+}
+
+TEST(TipsGaps, HandednessFromTheThumbsSide) {
+  // Fingers pointing up (-y) from the centre: a right hand seen from the back has its thumb left.
+  const cv::Point2f c(0.f, 0.f), up(0.f, -1.f);
+  EXPECT_EQ(handednessFromThumb(c, up, {-50.f, 0.f}, false), Handedness::Right);
+  EXPECT_EQ(handednessFromThumb(c, up, {50.f, 0.f}, false), Handedness::Left);
+  EXPECT_EQ(handednessFromThumb(c, up, {-50.f, 0.f}, true), Handedness::Left);
+  EXPECT_EQ(handednessFromThumb(c, up, {0.f, -50.f}, false), Handedness::Unknown);
+}
+
+TEST(TipsGaps, RotatedHandsKeepTheirFingers) {
+  for (double angle : {90.0, 180.0, 270.0, -30.0}) {
+    SyntheticHandOptions o;
+    o.angle_deg = angle;
+    o.centre = {200.f, 130.f};
+    o.finger_width = 22.0;
+    const auto h = drawSyntheticHand(o);
+    const DetectionTrace t = traceOf(h);
+    SCOPED_TRACE(angle);
+    expectTipsNear(t.tips_gaps, h, 0.45);
+    EXPECT_EQ(t.tips_gaps.hand, Handedness::Right);
+  }
+}
+
+TEST(TipsGaps, AMissingFingerIsTooFewFingertips) {
+  SyntheticHandOptions o;
+  o.little_finger = false;
+  const auto h = drawSyntheticHand(o);
+  const DetectionTrace t = traceOf(h);
+  EXPECT_FALSE(t.tips_gaps.valid);
+  ASSERT_TRUE(t.tips_gaps.reason.has_value());
+  EXPECT_EQ(*t.tips_gaps.reason, Reason::TooFewFingertips);
+}
+
+TEST(TipsGaps, SelectionLeavesOutABumpAtTheThumbsWeb) {
+  // The five true caps plus a bump on the thumb-index web: the hand model keeps the true five.
+  const auto h = drawSyntheticHand();
+  const DetectionTrace t = traceOf(h);
+  const TipsGaps& tg = t.tips_gaps;
+  ASSERT_TRUE(tg.valid);
+  std::vector<TipCandidate> cands;
+  for (int f = 0; f < kFingerCount; ++f) {
+    const int k = tg.tip_at[f];
+    cands.push_back({tg.contour[k], CV_PI, k, k, 0.0});
+  }
+  const int web = tg.gap_at[0];
+  cands.push_back({tg.contour[web], 0.6 * CV_PI, web, web, 0.0});
+  std::sort(cands.begin(), cands.end(),
+            [](const TipCandidate& a, const TipCandidate& b) { return a.first < b.first; });
+  const std::array<int, 5> pick =
+      selectFiveTips(tg.contour, cands, t.frame.palm_centre, t.frame.palm_radius, h.fw);
+  for (int i : pick) EXPECT_NE(cands[i].first, web);
+}
+
+TEST(TipsGaps, BayShapeTellsAUFromAV) {
+  // A U-shaped bay (a lost nail between two horns) is as wide at half its depth as at its mouth;
+  // a V-shaped notch (two touching fingertips) is half as wide there.
+  std::vector<cv::Point2f> u, v;
+  for (int i = 0; i <= 20; ++i) u.emplace_back(0.f, static_cast<float>(i));              // down
+  for (int i = 1; i <= 20; ++i) u.emplace_back(static_cast<float>(i), 20.f);             // across
+  for (int i = 19; i >= 0; --i) u.emplace_back(20.f, static_cast<float>(i));             // up
+  for (int i = 0; i <= 20; ++i) v.emplace_back(0.5f * i, static_cast<float>(i));         // down-in
+  for (int i = 19; i >= 0; --i) v.emplace_back(20.f - 0.5f * i, static_cast<float>(i));  // up-out
+  const BayShape bu = bayShape(u, 0, static_cast<int>(u.size()) - 1);
+  const BayShape bv = bayShape(v, 0, static_cast<int>(v.size()) - 1);
+  EXPECT_NEAR(bu.depth, 20.f, 0.01f);
+  EXPECT_NEAR(bu.width_at_half, 20.f, 0.01f);
+  EXPECT_NEAR(bv.depth, 20.f, 0.01f);
+  EXPECT_NEAR(bv.width_at_half, 10.f, 1.01f);
+}
+
+}  // namespace
+}  // namespace fj::core
