@@ -67,7 +67,7 @@ Eigen::Matrix<double, 6, 1> basis(double x, double y) {
   return b;
 }
 
-double median(std::vector<double> v) {
+double median(std::vector<double>& v) {  // reorders v
   if (v.empty()) return 0.0;
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
@@ -103,41 +103,45 @@ TableModel estimateTableFromBorder(const cv::Mat& small_bgr, double border_fract
   }
 
   // Robust fit: the forearm and its shadow cover part of the border. Start from the median
-  // (breakdown point 50%), then refit the quadratic surface on the inliers three times.
-  std::vector<char> inlier(samples.size(), 1);
+  // (breakdown point 50%), then refit the quadratic surface on the inliers three times. The basis
+  // of every sample is computed once; residuals of all channels in one pass.
+  const std::size_t ns = samples.size();
+  std::vector<Eigen::Matrix<double, 6, 1>> basis_of(ns);
+  for (std::size_t i = 0; i < ns; ++i) basis_of[i] = basis(samples[i].x, samples[i].y);
+  std::vector<char> inlier(ns, 1);
   std::array<Eigen::Matrix<double, 6, 1>, 3> coef;
   std::array<double, 3> sigma{};
+  std::vector<double> vals(ns);
+  std::array<std::vector<float>, 3> res;
+  for (auto& r : res) r.resize(ns);
   for (int c = 0; c < 3; ++c) {
-    std::vector<double> vals;
-    vals.reserve(samples.size());
-    for (const auto& s : samples) vals.push_back(s.v[c]);
+    for (std::size_t i = 0; i < ns; ++i) vals[i] = samples[i].v[c];
     coef[c].setZero();
     coef[c][0] = median(vals);
   }
   for (int iter = 0; iter < 4; ++iter) {
-    // Residual scale per channel from the current model (median absolute deviation).
+    // Residuals and their scale per channel from the current model (median absolute deviation).
+    for (std::size_t i = 0; i < ns; ++i)
+      for (int c = 0; c < 3; ++c)
+        res[c][i] = static_cast<float>(std::abs(samples[i].v[c] - basis_of[i].dot(coef[c])));
     for (int c = 0; c < 3; ++c) {
-      std::vector<double> res;
-      res.reserve(samples.size());
-      for (const auto& s : samples) res.push_back(std::abs(s.v[c] - basis(s.x, s.y).dot(coef[c])));
-      sigma[c] = std::max(1.0, 1.4826 * median(res));
+      for (std::size_t i = 0; i < ns; ++i) vals[i] = res[c][i];
+      sigma[c] = std::max(1.0, 1.4826 * median(vals));
     }
-    for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (std::size_t i = 0; i < ns; ++i) {
       bool ok = true;
-      for (int c = 0; c < 3 && ok; ++c)
-        ok = std::abs(samples[i].v[c] - basis(samples[i].x, samples[i].y).dot(coef[c])) <
-             3.0 * sigma[c] + 2.0;
+      for (int c = 0; c < 3 && ok; ++c) ok = res[c][i] < 3.0 * sigma[c] + 2.0;
       inlier[i] = ok;
     }
     Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
     std::array<Eigen::Matrix<double, 6, 1>, 3> atb;
     for (auto& v : atb) v.setZero();
     std::size_t n = 0;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (std::size_t i = 0; i < ns; ++i) {
       if (!inlier[i]) continue;
-      const auto b = basis(samples[i].x, samples[i].y);
-      ata.noalias() += b * b.transpose();
-      for (int c = 0; c < 3; ++c) atb[c] += b * samples[i].v[c];
+      const auto& bi = basis_of[i];
+      ata.noalias() += bi * bi.transpose();
+      for (int c = 0; c < 3; ++c) atb[c] += bi * samples[i].v[c];
       ++n;
     }
     if (n < 24) break;  // too few table pixels: keep the median model

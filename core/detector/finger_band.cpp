@@ -88,9 +88,10 @@ float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned
   free_edge.assign(static_cast<std::size_t>(levels), 0);
   for (int i = levels - 1; i >= 0; --i) {
     const bool at_edge = m == edge_at[i];
-    // On the outline the boundary lies half a sample beyond the last hand sample.
+    // On the outline the boundary lies half a sample beyond the last hand sample. Just inside the
+    // outline the step to the table looks like a crease too: within 2 px it is the outline.
     offset[i] = static_cast<float>(side) * (static_cast<float>(jmin + m) + (at_edge ? 0.5f : 0.f));
-    free_edge[i] = at_edge ? 1 : 0;
+    free_edge[i] = edge_at[i] >= 0 && m >= edge_at[i] - 2 ? 1 : 0;
     m = back[i * states + m];
   }
   return total;

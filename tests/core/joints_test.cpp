@@ -1,0 +1,166 @@
+// Stage 4: finger bands, tips on the axis, webs, and the joints along constructed fingers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "detector/detector.h"
+#include "detector/finger_band.h"
+#include "detector/geometry_util.h"
+#include "synthetic_hand.h"
+
+namespace fj::core {
+namespace {
+
+using test::drawCapsule;
+using test::drawSyntheticHand;
+using test::SyntheticHandOptions;
+
+// One straight finger (a capsule) from a palm blob, on a light table, as the joint stage sees it.
+struct FingerScene {
+  cv::Mat grey, mask;
+  cv::Point2f tip, dir;  // dir: unit, tip towards the palm
+  float width = 0.f;
+  std::vector<cv::Point2f> contour;
+};
+
+FingerScene straightFinger(double angle_deg, float width, bool neighbours) {
+  FingerScene s;
+  s.width = width;
+  const double a = angle_deg * CV_PI / 180.0;
+  s.dir = {static_cast<float>(-std::sin(a)), static_cast<float>(-std::cos(a))};  // towards palm
+  const cv::Point2f q = perp(s.dir);
+  const cv::Point2f base(200.f, 70.f);
+  s.tip = base - 150.f * s.dir;
+  cv::Mat img(300, 400, CV_8UC3, cv::Scalar(226, 229, 232));
+  const cv::Scalar skin(118, 148, 198);
+  cv::circle(img, base, 60, skin, cv::FILLED);
+  drawCapsule(img, base, s.tip + 0.5f * width * s.dir, width, skin);
+  if (neighbours) {
+    // Two touching neighbours, a little shorter, with a dark crease along each shared edge.
+    for (float side : {-1.f, 1.f}) {
+      const cv::Point2f off = side * width * q;
+      drawCapsule(img, base + off, s.tip + off + (0.5f * width + 25.f) * s.dir, width, skin);
+      cv::line(img, base + 0.5f * off, s.tip + 0.5f * off + 30.f * s.dir, skin * 0.68, 1);
+    }
+  }
+  cv::Mat g8;
+  cv::cvtColor(img, g8, cv::COLOR_BGR2GRAY);
+  g8.convertTo(s.grey, CV_32F);
+  cv::GaussianBlur(s.grey, s.grey, cv::Size(0, 0), 0.8);
+  cv::compare(g8, 200, s.mask, cv::CMP_LT);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(s.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  for (const auto& p : contours.front()) s.contour.emplace_back(p);
+  return s;
+}
+
+double angleDeg(cv::Point2f a, cv::Point2f b) {
+  return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.f, 1.f)) * 180.0 / CV_PI;
+}
+
+TEST(FingerBand, StraightFingerGivesItsAxisAndWidth) {
+  const FingerScene s = straightFinger(20.0, 28.f, false);
+  // Start 12 degrees off and a few px off-centre.
+  const float r = static_cast<float>(12.0 * CV_PI / 180.0);
+  const cv::Point2f d0(std::cos(r) * s.dir.x - std::sin(r) * s.dir.y,
+                       std::sin(r) * s.dir.x + std::cos(r) * s.dir.y);
+  const FingerBand b =
+      traceFingerBand(s.grey, s.mask, s.tip + 5.f * perp(s.dir), d0, s.width, 120.f);
+  ASSERT_TRUE(b.valid);
+  EXPECT_LT(angleDeg(b.dir, s.dir), 2.0);
+  EXPECT_NEAR(b.widthAt(2.0f * s.width), s.width, 0.08f * s.width);
+  EXPECT_NEAR(b.medianWidth(s.width, 3.f * s.width), s.width, 0.08f * s.width);
+  EXPECT_LT(std::abs(cross(s.dir, b.tip - s.tip)), 1.5f);  // the axis runs through the tip
+  EXPECT_TRUE(b.left_free[b.s.size() / 2] && b.right_free[b.s.size() / 2]);
+}
+
+TEST(FingerBand, TouchingNeighboursAreSeparatedByTheirCreases) {
+  const FingerScene s = straightFinger(-10.0, 26.f, true);
+  const FingerBand b = traceFingerBand(s.grey, s.mask, s.tip, s.dir, s.width, 120.f);
+  ASSERT_TRUE(b.valid);
+  EXPECT_LT(angleDeg(b.dir, s.dir), 2.0);
+  // Beyond the neighbours' tips the boundaries are the creases, one finger width apart.
+  EXPECT_NEAR(b.widthAt(2.5f * s.width), s.width, 0.12f * s.width);
+  const std::size_t i = b.s.size() * 3 / 4;
+  EXPECT_FALSE(b.left_free[i]);
+  EXPECT_FALSE(b.right_free[i]);
+}
+
+TEST(FingerBand, DistalEndWhereTheAxisCrossesTheOutline) {
+  const FingerScene s = straightFinger(30.0, 28.f, false);
+  int near = 0;
+  for (std::size_t k = 0; k < s.contour.size(); ++k)
+    if (cv::norm(s.contour[k] - s.tip) < cv::norm(s.contour[near] - s.tip))
+      near = static_cast<int>(k);
+  const cv::Point2f end =
+      distalEndOnAxis(s.contour, near, 25, s.tip + 40.f * s.dir, s.dir, 0.35f * s.width);
+  EXPECT_LT(cv::norm(end - s.tip), 1.5);
+}
+
+TEST(FingerBand, WebFollowsTheCreaseBetweenTouchingFingers) {
+  const FingerScene s = straightFinger(0.0, 26.f, true);
+  // The crease on the +q side runs from the neighbour's tip towards the palm blob.
+  const cv::Point2f q = perp(s.dir);
+  const cv::Point2f start = s.tip + 0.5f * s.width * q + 32.f * s.dir;
+  const auto path = traceWeb(s.grey, start, s.dir, s.width, 150.f);
+  ASSERT_GT(path.size(), 40u);
+  for (const auto& p : path) EXPECT_LT(std::abs(cross(s.dir, p - start)), 2.5f);
+}
+
+TEST(Joints, ProportionsAlongStraightFingersWithoutCreases) {
+  SyntheticHandOptions o;
+  o.creases = false;
+  const auto h = drawSyntheticHand(o);
+  Detector det;
+  const DetectionResult r = det.detect(h.image);
+  ASSERT_TRUE(r.hasJoints());
+  for (int f = 0; f < kFingerCount; ++f) {
+    EXPECT_LT(cv::norm(r.fingers[f].pip.pos - h.pip[f]) / h.fw, 0.4) << "finger " << f;
+    EXPECT_LT(cv::norm(r.fingers[f].mcp.pos - h.mcp[f]) / h.fw, 0.5) << "finger " << f;
+  }
+  // The DIP lies between tip and PIP on the axis.
+  for (int f = 1; f < kFingerCount; ++f) {
+    const FingerResult& fr = r.fingers[f];
+    ASSERT_TRUE(fr.dip.valid);
+    const float t = dot(fr.dip.pos - fr.tip.pos, normalized(fr.pip.pos - fr.tip.pos)) /
+                    static_cast<float>(cv::norm(fr.pip.pos - fr.tip.pos));
+    EXPECT_GT(t, 0.3f);
+    EXPECT_LT(t, 0.6f);
+  }
+  EXPECT_FALSE(r.fingers[0].dip.valid);  // the thumb has none
+  EXPECT_NEAR(r.finger_width_px, h.fw, 0.12 * h.fw);
+}
+
+TEST(Joints, PipMovesOntoADrawnCrease) {
+  // The middle finger's knuckle creases drawn 0.4 FW further from its tip than its proportions
+  // say: the PIP follows the creases; with the crease search off it stays at the proportion.
+  SyntheticHandOptions o;
+  o.crease_offset_fw = 0.4;
+  const auto h = drawSyntheticHand(o);
+  Detector det;
+  const DetectionResult r = det.detect(h.image);
+  ASSERT_TRUE(r.hasJoints());
+  EXPECT_LT(cv::norm(r.fingers[2].pip.pos - h.pip[2]) / h.fw, 0.15);
+  DetectorOptions off;
+  off.joints.crease_search_fw = 0.0;
+  const DetectionResult r0 = Detector(off).detect(h.image);
+  ASSERT_TRUE(r0.hasJoints());
+  EXPECT_GT(cv::norm(r0.fingers[2].pip.pos - h.pip[2]) / h.fw, 0.25);
+}
+
+TEST(Joints, ThumbJointsLieOnItsCentreLine) {
+  const auto h = drawSyntheticHand();
+  Detector det;
+  const DetectionResult r = det.detect(h.image);
+  ASSERT_TRUE(r.hasJoints());
+  const FingerResult& t = r.fingers[0];
+  EXPECT_LT(cv::norm(t.tip.pos - h.tip[0]) / h.fw, 0.3);
+  EXPECT_LT(cv::norm(t.pip.pos - h.pip[0]) / h.fw, 0.35);
+  EXPECT_LT(cv::norm(t.mcp.pos - h.mcp[0]) / h.fw, 0.5);
+  ASSERT_EQ(t.centre_line.size(), 3u);
+  EXPECT_GT(t.width_px, 0.9 * h.fw);
+}
+
+}  // namespace
+}  // namespace fj::core
