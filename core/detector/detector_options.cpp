@@ -124,6 +124,8 @@ const std::vector<ParameterInfo>& table() {
                "Little: PIP to MCP over tip to PIP"),
       FJ_PARAM(joints.mcp_gap_fw, "joints.mcp_gap_fw", T::Real, 0.0, 3.0, "FW",
                "MCP beyond the level of its open gaps"),
+      FJ_PARAM(joints.mcp_gap_weight, "joints.mcp_gap_weight", T::Real, 0.0, 1.0, "weight",
+               "Weight of the gap-based MCP against the PIP-based one where the gaps are open"),
       FJ_PARAM(joints.crease_search_fw, "joints.crease_search_fw", T::Real, 0.0, 2.0, "FW",
                "Spread of the PIP's expected place: it moves onto the knuckle's skin creases "
                "within about 3.5 times this (0 = off)"),

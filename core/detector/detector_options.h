@@ -61,18 +61,25 @@ struct TipsGapsOptions {
 // placed on the dorsal skin creases of the knuckle (how annotators and clinicians locate it),
 // weighing the crease evidence against that expectation with a spread of `crease_search_fw`. DIP
 // and MCP follow from the tip-to-PIP distance by the ratios of the phalanges (distal + nail soft
-// tissue : middle : proximal); without a band the MCP lies `mcp_gap_fw` beyond the gaps' level.
+// tissue : middle : proximal), averaged by `mcp_gap_weight` with `mcp_gap_fw` beyond the level of
+// open gaps (alone without a band).
 // Anatomical basis: Buryanov A., Kotiuk V., "Proportions of hand segments", Int. J. Morphol.
 // 28(3):755-758, 2010 (distal : middle : proximal phalanx, mm, for II-V: 15.8:22.4:39.8,
 // 17.4:26.3:44.6, 17.3:25.7:41.4, 16.0:18.1:32.7) with ~3 mm of pulp beyond the distal phalanx. The
-// finger-width constants were measured as medians over the person-made 11k labels in ../shared/data
-// (see the README's results section for a cross-validation by subject), not fitted per image.
+// pip_fw, pip_ratio, mcp_of_pip and thumb constants are medians over the person-made 11k labels in
+// ../shared/data, not fitted per image. Split-half check by subject (12 / 11 subjects): the
+// medians of the two halves differ by at most 0.18 FW (middle_pip_fw 2.66 / 2.84) and 0.04 in the
+// ratios, and each half detected with the other half's medians scores as with its own (MCP+PIP
+// within 0.5 FW: white table 72.1 / 72.1 % and 85.8 / 85.8 %, dark table 73.3 / 72.1 % and
+// 93.2 / 94.1 %).
 struct JointOptions {
   std::array<double, 4> pip_fw = {2.40, 2.75, 2.61, 2.06};      // tip->PIP in FW, index..little
   std::array<double, 4> pip_ratio = {0.65, 0.63, 0.66, 0.72};   // tip->PIP / L (open gaps only)
   std::array<double, 4> dip_of_pip = {0.46, 0.44, 0.44, 0.51};  // tip->DIP / tip->PIP (anatomy)
   std::array<double, 4> mcp_of_pip = {0.91, 0.91, 0.87, 0.83};  // PIP->MCP / tip->PIP (anatomy)
-  double mcp_gap_fw = 0.9;  // MCP beyond the level of its open gaps, FW
+  double mcp_gap_fw = 0.9;      // MCP beyond the level of its open gaps, FW (labels' median)
+  double mcp_gap_weight = 0.4;  // weight of that gap-based MCP against the PIP-based one, where
+                                // both gaps beside the finger are open (0 = PIP-based only)
   double crease_search_fw =
       0.35;                    // spread of the PIP's expected place along the finger, FW: the
                                // PIP moves onto the creases within about 3.5 times this (0 = off)

@@ -289,10 +289,14 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     const float dp = pip_dist[f];
     // The MCP continues the finger beyond the PIP by a fixed fraction of the tip-to-PIP distance
     // (the phalanges' proportions; in the labels this ratio varies by only 0.05, while the MCP's
-    // distance beyond the gaps varies by 0.3 FW). Without a band (no crease search) the gaps'
-    // level is all there is.
-    const float dm = bands[f].valid ? dp * (1.f + static_cast<float>(options.mcp_of_pip[li]))
-                                    : lengths[f] + static_cast<float>(options.mcp_gap_fw) * fw;
+    // distance beyond the gaps varies by 0.3 FW). Without a band the gaps' level is all there is.
+    // Where the finger's webs are open, their level is a second, independent estimate: the two are
+    // weighted (mcp_gap_weight) by about the inverse of their spreads (PIP-based: the ratio's
+    // 0.12 FW plus twice the PIP's error; web-based: 0.3 FW in the labels plus the web's error).
+    const float dm_pip = dp * (1.f + static_cast<float>(options.mcp_of_pip[li]));
+    const float dm_web = lengths[f] + static_cast<float>(options.mcp_gap_fw) * fw;
+    const float w_web = open[f] ? static_cast<float>(options.mcp_gap_weight) : 0.f;
+    const float dm = bands[f].valid ? (1.f - w_web) * dm_pip + w_web * dm_web : dm_web;
     FingerResult& fr = out.fingers[f];
     const float gap_conf =
         0.5f * (tg.gap_confidence[std::max(0, f - 1)] + tg.gap_confidence[std::min(3, f)]);
