@@ -16,6 +16,12 @@ struct Axis {
   int sections = 0;   // matched cross-sections used
 };
 
+bool segmentsCross(cv::Point2f a, cv::Point2f b, cv::Point2f c, cv::Point2f d) {
+  const float d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const float d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
 Keypoint kp(cv::Point2f p, float c) {
   return {p, std::clamp(c, 0.f, 1.f), true};
 }
@@ -362,6 +368,23 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
         traceFingerBand(grey, frame.hand_mask, ip_pos, d, tw, 1.5f * ip_to_mcp, proximal);
     cv::Point2f dp = d, ip_on_axis = ip_pos;
     if (bp.valid) dp = bp.dir, ip_on_axis = bp.tip;
+    // The thumb never lies across the index: a proximal band that would carry the MCP over the
+    // index's axis (the thumb pressed against the index, its band running on into the palm) gives
+    // way to the distal direction, turned away from the index as far as needed.
+    const FingerResult& index = out.fingers[1];
+    auto crossesIndex = [&](cv::Point2f mcp) {
+      return segmentsCross(tip, mcp, index.tip.pos, index.mcp.pos) ||
+             segmentsCross(ip_on_axis, mcp, index.tip.pos, index.mcp.pos);
+    };
+    if (crossesIndex(ip_on_axis + ip_to_mcp * dp)) {
+      dp = d;
+      const float away =
+          cross(index.mcp.pos - index.tip.pos, tip - index.tip.pos) > 0.f ? 1.f : -1.f;
+      for (int step = 1; step <= 6 && crossesIndex(ip_on_axis + ip_to_mcp * dp); ++step) {
+        const float a = away * static_cast<float>(step * 5.0 * CV_PI / 180.0);
+        dp = {d.x * std::cos(a) - d.y * std::sin(a), d.x * std::sin(a) + d.y * std::cos(a)};
+      }
+    }
     const cv::Point2f mcp_pos = ip_on_axis + ip_to_mcp * dp;
     const float conf = std::min(tg.tip_confidence[0], static_cast<float>(tg.thumb_confidence));
     fr.tip = kp(tip, tg.tip_confidence[0]);
