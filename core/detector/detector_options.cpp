@@ -81,7 +81,7 @@ const std::vector<ParameterInfo>& table() {
       FJ_PARAM(tips_gaps.contour_smoothing_px, "tips_gaps.contour_smoothing_px", T::Real, 0.0, 10.0,
                "proc px", "Gaussian smoothing of the hand contour before the tip search"),
       FJ_PARAM(tips_gaps.min_tip_prominence, "tips_gaps.min_tip_prominence", T::Real, 0.01, 2.0,
-               "palm radii", "How far a fingertip must rise above the gaps beside it"),
+               "palm radii", "How far a fingertip cap's apex must rise above the chord of its arc"),
       FJ_PARAM(tips_gaps.min_tip_turn_deg, "tips_gaps.min_tip_turn_deg", T::Real, 20.0, 180.0,
                "deg", "How far the outline must turn around a fingertip cap"),
       FJ_PARAM(tips_gaps.min_tip_distance, "tips_gaps.min_tip_distance", T::Real, 0.5, 5.0,

@@ -47,7 +47,8 @@ struct HandFrameOptions {
 
 struct TipsGapsOptions {
   double contour_smoothing_px = 1.5;  // Gaussian sigma along the contour, proc px
-  double min_tip_prominence = 0.04;   // fraction of the palm radius a tip must rise above its gaps
+  double min_tip_prominence = 0.02;   // palm radii a cap's apex must rise above the chord of its
+                                      // arc (about a pixel: a flat bend of the outline is no cap)
   double min_tip_turn_deg = 80.0;     // the outline must turn by this much around a fingertip cap
   double min_tip_distance = 1.05;   // fraction of the palm radius a tip lies beyond the palm centre
   double touching_gap_depth = 0.9;  // gaps shallower than this many FW (from the tip chord) are

@@ -362,6 +362,7 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
       if (h > best) best = h, apex = j;
     }
     if (r.excluded[apex]) continue;
+    if (best < options.min_tip_prominence * R) continue;  // a flat bend, not a cap
     if (cv::norm(r.contour[apex] - P) < options.min_tip_distance * R) continue;
     bool near_excluded = false;
     for (int j = std::max(0, apex - clear); j <= std::min(n - 1, apex + clear) && !near_excluded;
