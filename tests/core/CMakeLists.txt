@@ -20,3 +20,13 @@ fj_add_gtest(fj_real_data_tests
   SOURCES
     real_data_test.cpp
   LIBS fj_core fj_io)
+
+fj_add_gtest(fj_stability_tests
+  SOURCES
+    stability_test.cpp
+  LIBS fj_stability)
+
+fj_add_gtest(fj_sources_tests
+  SOURCES
+    frame_source_test.cpp
+  LIBS fj_sources opencv_imgcodecs opencv_videoio)
