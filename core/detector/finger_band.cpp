@@ -295,9 +295,12 @@ std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Po
   std::vector<int> path(static_cast<std::size_t>(steps));
   path[steps - 1] = static_cast<int>(std::min_element(cost.begin(), cost.end()) - cost.begin());
   for (int si = steps - 1; si > 0; --si) path[si - 1] = back[si * width + path[si]];
-  // Walk from the notch while the line stays dark against the skin beside it.
+  // Walk from the notch while the line stays dark against the skin beside it. The darkness is
+  // judged smoothed along the line (over about a third of a finger width): a crease that fades
+  // slowly would otherwise end wherever the sensor noise first crosses the threshold, and the web,
+  // and with it the fingers' lengths, would jump from frame to frame.
   const int fade = std::max(2, static_cast<int>(0.15f * fw));
-  int end = 0, bright = 0;
+  std::vector<float> dark(static_cast<std::size_t>(steps), 0.f);
   for (int si = 0; si < steps; ++si) {
     const cv::Point2f c = start + static_cast<float>(si) * u + static_cast<float>(path[si] - J) * q;
     // The skin beside the line: the brighter samples out to J on either side (a knuckle's crease
@@ -310,8 +313,16 @@ std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Po
     }
     std::nth_element(sv.begin(), sv.begin() + 5, sv.end());
     const float side = sv[5];
-    const float v = g[si * width + path[si]];
-    if (side > 1.f && v < max_ratio * side) {
+    // > 0 where the line is darker than max_ratio times the skin beside it.
+    dark[si] = side > 1.f ? max_ratio - g[si * width + path[si]] / side : -1.f;
+  }
+  const int half = std::max(1, static_cast<int>(0.17f * fw));
+  int end = 0, bright = 0;
+  for (int si = 0; si < steps; ++si) {
+    float sum = 0.f;
+    int n = 0;
+    for (int k = std::max(0, si - half); k <= std::min(steps - 1, si + half); ++k) sum += dark[k], ++n;
+    if (sum / static_cast<float>(n) > 0.f) {
       end = si, bright = 0;
     } else if (++bright >= fade && static_cast<float>(si) > 0.3f * fw) {
       break;  // (between two round tips the notch opens onto the table before the crease begins)

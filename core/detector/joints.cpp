@@ -30,7 +30,7 @@ Keypoint kp(cv::Point2f p, float c) {
 // averaged across the middle of the finger shows each knuckle as a band of thin dark creases on a
 // broader darker patch of wrinkled skin: E(s) is the darkness at distance s from the tip against
 // its neighbours at both scales (0.12 and 0.35 finger widths), in units of its own robust spread
-// along the finger (0 everywhere when the profile is flat).
+// along the finger, or of a noise floor where that spread is smaller.
 struct CreaseProfile {
   float from = 0.f, step = 1.f;
   std::vector<float> e;  // normalised evidence per level
@@ -42,6 +42,10 @@ struct CreaseProfile {
     return (1.f - f) * e[i] + f * e[i + 1];
   }
 };
+
+// Smallest spread of the crease evidence, grey levels (see creaseProfile). Creases on the real
+// photos spread wider; sensor noise on a smooth finger stays below it.
+constexpr float kCreaseNoiseFloor = 2.0f;
 
 CreaseProfile creaseProfile(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float fw,
                             float to) {
@@ -78,8 +82,11 @@ CreaseProfile creaseProfile(const cv::Mat& grey, cv::Point2f tip, cv::Point2f di
   const float med = sorted[n / 2];
   for (auto& v : sorted) v = std::abs(v - med);
   std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
-  const float sigma = 1.4826f * sorted[n / 2];
-  for (auto& v : p.e) v = sigma < 0.05f ? 0.f : (v - med) / sigma;
+  // The spread has a floor: on a finger without visible creases (a smooth or blurred image) the
+  // profile is sensor noise alone, and normalised by its own spread that noise would pull the
+  // joints about from frame to frame. Real creases are several grey levels deep.
+  const float sigma = std::max(1.4826f * sorted[n / 2], kCreaseNoiseFloor);
+  for (auto& v : p.e) v = (v - med) / sigma;
   return p;
 }
 
@@ -268,8 +275,16 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     } else {
       pip_dist = prior;
     }
-    for (int f = 1; f < kFingerCount; ++f)
-      widths[f] = bands[f].valid ? bands[f].widthAt(pip_dist[f] + band_shift[f]) : 0.f;
+    // A finger is widest at its PIP knuckle and narrows towards the tip. Where the PIP estimate
+    // falls short (a low first width), the width measured there is low too and would hold the
+    // estimate short; the widest section from the estimate to a fifth beyond it breaks that loop
+    // and, with the PIP found, is its own width.
+    for (int f = 1; f < kFingerCount; ++f) {
+      widths[f] = 0.f;
+      if (!bands[f].valid) continue;
+      for (float m = 1.f; m <= 1.201f; m += 0.05f)
+        widths[f] = std::max(widths[f], bands[f].widthAt(m * pip_dist[f] + band_shift[f]));
+    }
     // FW is the middle finger's width across its PIP; failing that, the others' scaled to it.
     float next = widths[2];
     if (!(next > 0.5f * fw && next < 1.6f * fw)) {
