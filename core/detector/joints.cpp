@@ -4,41 +4,11 @@
 #include <cmath>
 #include <vector>
 
+#include "detector/finger_band.h"
 #include "detector/geometry_util.h"
 
 namespace fj::core {
 namespace {
-
-// The edge of one side of a finger: contour points from the tip towards `stop` (exclusive of the
-// forearm and the image edge), then the traced split line when the neighbour touches.
-std::vector<cv::Point2f> sidePolyline(const TipsGaps& tg, int from, int step, int stop,
-                                      const std::vector<cv::Point2f>* split, double max_len) {
-  std::vector<cv::Point2f> out;
-  const int n = static_cast<int>(tg.contour.size());
-  double len = 0.0;
-  for (int k = from; k >= 0 && k < n; k += step) {
-    if (tg.excluded[k]) break;
-    if (!out.empty()) len += cv::norm(tg.contour[k] - out.back());
-    out.push_back(tg.contour[k]);
-    if (k == stop || len > max_len) break;
-  }
-  if (split && split->size() > 1) out.insert(out.end(), split->begin() + 1, split->end());
-  return out;
-}
-
-// First point of `line` whose projection on `dir` from `origin` reaches `level`, interpolated.
-bool pointAtLevel(const std::vector<cv::Point2f>& line, cv::Point2f origin, cv::Point2f dir,
-                  float level, cv::Point2f& out) {
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    const float a = dot(line[i - 1] - origin, dir), b = dot(line[i] - origin, dir);
-    if ((a - level) * (b - level) <= 0.f && a != b) {
-      const float t = (level - a) / (b - a);
-      out = line[i - 1] + t * (line[i] - line[i - 1]);
-      return true;
-    }
-  }
-  return false;
-}
 
 struct Axis {
   cv::Point2f point;  // a point on the centre line
@@ -46,109 +16,116 @@ struct Axis {
   int sections = 0;   // matched cross-sections used
 };
 
-// Centre line from the midpoints of cross-sections matched at the same level on both edges.
-Axis centreLine(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b,
-                cv::Point2f tip, cv::Point2f dir0, float from, float to, float step) {
-  std::vector<cv::Point2f> mids;
-  for (float h = from; h <= to; h += step) {
-    cv::Point2f pa, pb;
-    if (pointAtLevel(a, tip, dir0, h, pa) && pointAtLevel(b, tip, dir0, h, pb))
-      mids.push_back(0.5f * (pa + pb));
-  }
-  Axis ax{tip, dir0, static_cast<int>(mids.size())};
-  if (mids.size() < 2) return ax;
-  cv::Point2f m(0.f, 0.f);
-  for (const auto& p : mids) m += p;
-  m *= 1.f / static_cast<float>(mids.size());
-  double sxx = 0, sxy = 0, syy = 0;
-  for (const auto& p : mids) {
-    const cv::Point2f q = p - m;
-    sxx += q.x * q.x, sxy += q.x * q.y, syy += q.y * q.y;
-  }
-  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  cv::Point2f d(static_cast<float>(std::cos(theta)), static_cast<float>(std::sin(theta)));
-  if (dot(d, dir0) < 0) d = -d;
-  // With only a short stretch of edge the fit is noisy: do not let it turn far from the prior.
-  if (dot(d, dir0) < std::cos(25.0 * CV_PI / 180.0)) d = dir0;
-  ax.point = m;
-  ax.dir = d;
-  return ax;
-}
-
-// The finger's distal end on its centre line: the contour point near the tip candidate closest to
-// the line, preferring the most distal.
-cv::Point2f tipOnAxis(const TipsGaps& tg, int tip_at, const Axis& ax, int window) {
-  const int n = static_cast<int>(tg.contour.size());
-  cv::Point2f best = tg.contour[tip_at];
-  float best_score = 1e9f;
-  for (int k = std::max(0, tip_at - window); k <= std::min(n - 1, tip_at + window); ++k) {
-    const cv::Point2f q = tg.contour[k] - ax.point;
-    const float off = std::abs(cross(q, ax.dir));
-    const float score = off + 0.05f * dot(q, ax.dir);
-    if (score < best_score) best_score = score, best = tg.contour[k];
-  }
-  return best;
-}
-
-// Width across the finger at `level` from the tip, in px. The edges are contour pixel centres, half
-// a pixel inside the true boundary on each side, hence the extra pixel. Where only one edge reaches
-// that level (a touching neighbour whose valley was not traced so far), twice the half-width from
-// the centre line to the free edge. 0 when neither edge reaches it.
-float widthAt(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b, cv::Point2f tip,
-              cv::Point2f dir, float level) {
-  cv::Point2f pa, pb;
-  const bool ha = pointAtLevel(a, tip, dir, level, pa), hb = pointAtLevel(b, tip, dir, level, pb);
-  const cv::Point2f q = perp(dir), centre = tip + level * dir;
-  if (ha && hb) return std::abs(dot(pb - pa, q)) + 1.f;
-  if (ha) return 2.f * std::abs(dot(pa - centre, q)) + 1.f;
-  if (hb) return 2.f * std::abs(dot(pb - centre, q)) + 1.f;
-  return 0.f;
+bool segmentsCross(cv::Point2f a, cv::Point2f b, cv::Point2f c, cv::Point2f d) {
+  const float d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const float d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
 Keypoint kp(cv::Point2f p, float c) {
   return {p, std::clamp(c, 0.f, 1.f), true};
 }
 
-// Mean grey level across the middle of the finger at distance s from the tip along `dir`.
-float acrossMean(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float s, float half_width) {
-  const cv::Point2f q = perp(dir), c = tip + s * dir;
-  float sum = 0.f;
-  int n = 0;
-  for (float t = -half_width; t <= half_width; t += 1.f, ++n)
-    sum += sampleBilinear(grey, c + t * q);
-  return n ? sum / static_cast<float>(n) : 0.f;
-}
-
-// The PIP's dorsal skin creases: the darkest line across the finger near the expected distance.
-// Returns the refined tip-to-PIP distance, or `prior` when no crease stands out.
-float creaseRefine(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float prior, float fw,
-                   float search) {
-  if (search <= 0.f || grey.empty()) return prior;
-  const float delta = std::max(1.5f, 0.12f * fw);
-  const float lo = std::max(0.5f * prior, prior - search), hi = prior + search;
-  const float step = 0.5f;
-  const int n = static_cast<int>((hi - lo) / step) + 1;
-  std::vector<float> c(static_cast<std::size_t>(n));
-  const float hw = std::max(1.f, 0.3f * fw);
-  for (int i = 0; i < n; ++i) {
-    const float s = lo + step * static_cast<float>(i);
-    c[i] = acrossMean(grey, tip, dir, s, hw) - 0.5f * (acrossMean(grey, tip, dir, s - delta, hw) +
-                                                       acrossMean(grey, tip, dir, s + delta, hw));
+// Evidence of a knuckle's dorsal skin creases along a finger's centre line. The grey level
+// averaged across the middle of the finger shows each knuckle as a band of thin dark creases on a
+// broader darker patch of wrinkled skin: E(s) is the darkness at distance s from the tip against
+// its neighbours at both scales (0.12 and 0.35 finger widths), in units of its own robust spread
+// along the finger, or of a noise floor where that spread is smaller.
+struct CreaseProfile {
+  float from = 0.f, step = 1.f;
+  std::vector<float> e;  // normalised evidence per level
+  float at(float dist) const {
+    const float x = (dist - from) / step;
+    const int i = static_cast<int>(std::floor(x));
+    if (i < 0 || i + 1 >= static_cast<int>(e.size())) return 0.f;
+    const float f = x - static_cast<float>(i);
+    return (1.f - f) * e[i] + f * e[i + 1];
   }
-  // A knuckle has a band of creases: smooth over about a tenth of a finger width.
-  const int r = std::max(1, static_cast<int>(0.1f * fw / step));
-  float best = 1e9f, best_s = prior, best_c = 0.f;
+};
+
+// Smallest spread of the crease evidence, grey levels (see creaseProfile). Creases on the real
+// photos spread wider; sensor noise on a smooth finger stays below it.
+constexpr float kCreaseNoiseFloor = 2.0f;
+
+CreaseProfile creaseProfile(const cv::Mat& grey, cv::Point2f tip, cv::Point2f dir, float fw,
+                            float to) {
+  CreaseProfile p;
+  p.from = std::max(1.f, 0.3f * fw);
+  const int n = static_cast<int>((to - p.from) / p.step) + 1;
+  if (grey.empty() || n < 8) return p;
+  const cv::Point2f q = perp(dir);
+  const float hw = std::max(1.f, 0.3f * fw);
+  std::vector<float> m(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const cv::Point2f c = tip + (p.from + p.step * static_cast<float>(i)) * dir;
+    float sum = 0.f;
+    int cnt = 0;
+    for (float t = -hw; t <= hw; t += 1.f, ++cnt) sum += sampleBilinear(grey, c + t * q);
+    m[i] = sum / static_cast<float>(std::max(1, cnt));
+  }
+  const int d1 = std::max(1, static_cast<int>(std::lround(0.12f * fw / p.step)));
+  const int d2 = std::max(2, static_cast<int>(std::lround(0.35f * fw / p.step)));
+  const int sm = std::max(1, static_cast<int>(std::lround(0.08f * fw / p.step)));
+  auto at = [&](int i) { return m[std::clamp(i, 0, n - 1)]; };
+  std::vector<float> e(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    e[i] = 0.5f * (at(i - d1) + at(i + d1)) - at(i) + 0.5f * (at(i - d2) + at(i + d2)) - at(i);
+  p.e.resize(e.size());
   for (int i = 0; i < n; ++i) {
     float v = 0.f;
-    int m = 0;
-    for (int j = std::max(0, i - r); j <= std::min(n - 1, i + r); ++j, ++m) v += c[j];
-    v /= static_cast<float>(m);
-    const float s = lo + step * static_cast<float>(i);
-    const float score = v + 4.f * std::abs(s - prior) / fw;  // grey levels per FW of displacement
-    if (score < best) best = score, best_s = s, best_c = v;
+    int cnt = 0;
+    for (int j = std::max(0, i - sm); j <= std::min(n - 1, i + sm); ++j, ++cnt) v += e[j];
+    p.e[i] = v / static_cast<float>(cnt);
   }
-  return best_c < -2.f ? best_s : prior;
+  std::vector<float> sorted = p.e;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const float med = sorted[n / 2];
+  for (auto& v : sorted) v = std::abs(v - med);
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  // The spread has a floor: on a finger without visible creases (a smooth or blurred image) the
+  // profile is sensor noise alone, and normalised by its own spread that noise would pull the
+  // joints about from frame to frame. Real creases are several grey levels deep.
+  const float sigma = std::max(1.4826f * sorted[n / 2], kCreaseNoiseFloor);
+  for (auto& v : p.e) v = (v - med) / sigma;
+  return p;
 }
+
+// The PIP (or the thumb's IP) on the creases: maximises E(s) + E(dip_ratio s) / 2 (the DIP's
+// creases lie at a fixed fraction of the tip-to-PIP distance; 0 = no such term) minus the log of a
+// Gaussian prior around `prior` with a spread of `prior_sd`, over [lo, hi]. Returns the distance
+// from the tip, px, and its score.
+std::pair<float, float> pipOnCreases(const CreaseProfile& p, float prior, float prior_sd,
+                                     float dip_ratio, float lo, float hi) {
+  float best = -1e9f, best_s = prior;
+  for (float sv = lo; sv <= hi; sv += 0.5f) {
+    const float z = (sv - prior) / prior_sd;
+    const float score =
+        p.at(sv) + (dip_ratio > 0.f ? 0.5f * p.at(dip_ratio * sv) : 0.f) - 0.5f * z * z;
+    if (score > best) best = score, best_s = sv;
+  }
+  return {best_s, best};
+}
+
+// The first outline point, walking from contour index `from` in direction `step`, at least
+// `distance` px from where the walk began (the last point before the forearm or the image edge).
+cv::Point2f outlineAtDistance(const TipsGaps& tg, int from, int step, double distance) {
+  const int n = static_cast<int>(tg.contour.size());
+  const cv::Point2f start = tg.contour[from];
+  cv::Point2f last = start;
+  for (int k = from; k >= 0 && k < n && !tg.excluded[k]; k += step) {
+    last = tg.contour[k];
+    if (cv::norm(last - start) >= distance) break;
+  }
+  return last;
+}
+
+// Width across the PIP of the index, middle, ring and little finger relative to the middle
+// finger's: medians over the person-made 11k labels in ../shared/data (traced band widths at the
+// labelled PIPs).
+constexpr std::array<float, 4> kWidthOfMiddle = {0.96f, 1.f, 0.93f, 0.82f};
+// The thumb is about this much wider than the middle finger (Buryanov & Kotiuk 2010: breadth at
+// the IP about 20 mm against 17 mm at the middle finger's PIP).
+constexpr float kThumbWidthOfMiddle = 1.15f;
 
 bool gapOpen(const TipsGaps& tg, int g) {
   return !tg.gap_extended[g];
@@ -162,7 +139,8 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   const int s =
       tg.contour_reversed ? -1 : +1;  // contour step from a finger towards the little finger
   const float fw0 = static_cast<float>(tg.finger_width);
-  std::array<std::vector<cv::Point2f>, kFingerCount> thumb_side, little_side;
+  std::array<FingerBand, kFingerCount> bands;
+  std::array<float, kFingerCount> band_shift{};  // level of the tip in its band's frame, px
   std::array<Axis, kFingerCount> axes{};
   std::array<cv::Point2f, kFingerCount> tips{}, bases{};
   std::array<float, kFingerCount> lengths{}, widths{};
@@ -172,25 +150,90 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   for (int f = 1; f < kFingerCount; ++f) {
     const cv::Point2f tip0 = tg.tips[f];
     // Level of the finger's base: its gaps to the neighbouring long fingers.
+    // The index and little finger have a gap on one side only: the other end of their base is the
+    // outline on the free side as far from the tip as the gap is.
     cv::Point2f base;
     if (f == 1)
-      base = tg.gaps[1], open[f] = gapOpen(tg, 1);
+      base = 0.5f *
+             (tg.gaps[1] + outlineAtDistance(tg, tg.tip_at[1], -s, cv::norm(tg.gaps[1] - tip0))),
+      open[f] = gapOpen(tg, 1);
     else if (f == 4)
-      base = tg.gaps[3], open[f] = gapOpen(tg, 3);
+      base =
+          0.5f * (tg.gaps[3] + outlineAtDistance(tg, tg.tip_at[4], s, cv::norm(tg.gaps[3] - tip0))),
+      open[f] = gapOpen(tg, 3);
     else
       base = 0.5f * (tg.gaps[f - 1] + tg.gaps[f]), open[f] = gapOpen(tg, f - 1) && gapOpen(tg, f);
-    const cv::Point2f dir0 = normalized(base - tip0);
+    // Towards the base when both gaps are open (their webs are found reliably); along the hand's
+    // main axis when the finger touches a neighbour (closed fingers lie nearly parallel to it, and
+    // a traced valley can end on the wrong crease).
+    const bool touching = tg.gap_extended[f - 1] || (f < 4 && tg.gap_extended[f]);
+    const cv::Point2f dir0 = touching ? -frame.axis_main : normalized(base - tip0);
     const float len0 = std::max(1.f, dot(base - tip0, dir0));
-    const auto* split_thumb = tg.gap_extended[f - 1] ? &tg.split[f - 1] : nullptr;
-    const auto* split_little = (f < 4 && tg.gap_extended[f]) ? &tg.split[f] : nullptr;
-    const double reach = std::max<double>(2.0 * len0, 4.0 * fw0);
-    thumb_side[f] = sidePolyline(tg, tg.tip_at[f], -s, tg.gap_at[f - 1], split_thumb, reach);
-    little_side[f] =
-        sidePolyline(tg, tg.tip_at[f], s, f < 4 ? tg.gap_at[f] : -1, split_little, reach);
-    axes[f] = centreLine(thumb_side[f], little_side[f], tip0, dir0, 0.3f * fw0, 3.0f * fw0,
-                         std::max(1.f, 0.1f * fw0));
-    const int window = std::max(2, static_cast<int>(0.5f * fw0));
-    tips[f] = axes[f].sections >= 2 ? tipOnAxis(tg, tg.tip_at[f], axes[f], window) : tip0;
+    bases[f] = base;
+    // The finger's band: both boundaries (outline or crease to the neighbour) followed from the
+    // tip towards the palm give its axis and its width profile.
+    // Where the finger touches a neighbour its notch lies near the tips and says nothing about its
+    // length: fit the axis over a typical finger's length instead.
+    if (touching) {
+      // Which way the finger points is uncertain: try the hand's axis, turned either way, the
+      // direction of the palm centre and of the gaps; keep the best-supported band.
+      const cv::Point2f a = -frame.axis_main;
+      const float r = static_cast<float>(10.0 * CV_PI / 180.0);
+      const float c = std::cos(r), sn = std::sin(r);
+      const std::vector<cv::Point2f> dirs = {a,
+                                             {c * a.x - sn * a.y, sn * a.x + c * a.y},
+                                             {c * a.x + sn * a.y, -sn * a.x + c * a.y},
+                                             normalized(frame.palm_centre - tip0),
+                                             normalized(base - tip0)};
+      bands[f] =
+          traceFingerBandFrom(grey, frame.hand_mask, tip0, dirs, fw0, std::max(len0, 3.5f * fw0));
+    } else {
+      bands[f] = traceFingerBand(grey, frame.hand_mask, tip0, dir0, fw0, len0);
+    }
+    const int window = std::max(2, static_cast<int>(0.8f * fw0));
+    if (bands[f].valid) {
+      axes[f] = {bands[f].tip, bands[f].dir, static_cast<int>(bands[f].s.size())};
+      tips[f] = distalEndOnAxis(tg.contour, tg.tip_at[f], window, bands[f].tip, bands[f].dir,
+                                0.35f * fw0);
+      // The end on the axis must lie on the finger's cap, near the chosen tip.
+      if (cv::norm(tips[f] - tip0) > 0.5f * fw0) tips[f] = tip0;
+      band_shift[f] = dot(tips[f] - bands[f].tip, bands[f].dir);
+    } else {
+      axes[f] = {tip0, dir0, 0};
+      tips[f] = tip0;
+    }
+    lengths[f] = std::max(1.f, dot(base - tips[f], axes[f].dir));
+    if (bands[f].valid) {
+      const FingerBand& b = bands[f];
+      const cv::Point2f q = perp(b.dir);
+      for (std::size_t i = 0; i < b.s.size(); ++i) {
+        out.left_boundary[f].push_back(b.pointAt(b.s[i]) + b.left[i] * q);
+        out.right_boundary[f].push_back(b.pointAt(b.s[i]) + b.right[i] * q);
+      }
+    }
+  }
+
+  // The webs between the long fingers: from the notch along the dark line between them (the
+  // crease where they touch, the shadowed table where they part) to where it fades. The outline's
+  // notch stops short of the web where the shadowed table between the fingers differs from the
+  // table and so was taken for hand. The fingers' lengths are measured to the webs' level.
+  out.gaps[0] = tg.gaps[0];
+  for (int g = 1; g < kGapCount; ++g) {
+    const cv::Point2f start = tg.contour[tg.gap_at[g]];
+    const cv::Point2f u = normalized(axes[g].dir + axes[g + 1].dir);
+    out.web_paths[g] = traceWeb(grey, start, u, fw0, 5.f * fw0);
+    out.gaps[g] = out.web_paths[g].back();
+  }
+  for (int f = 1; f < kFingerCount; ++f) {
+    cv::Point2f base;
+    if (f == 1)
+      base = 0.5f * (out.gaps[1] +
+                     outlineAtDistance(tg, tg.tip_at[1], -s, cv::norm(out.gaps[1] - tips[f])));
+    else if (f == 4)
+      base = 0.5f * (out.gaps[3] +
+                     outlineAtDistance(tg, tg.tip_at[4], s, cv::norm(out.gaps[3] - tips[f])));
+    else
+      base = 0.5f * (out.gaps[f - 1] + out.gaps[f]);
     bases[f] = base;
     lengths[f] = std::max(1.f, dot(base - tips[f], axes[f].dir));
   }
@@ -199,22 +242,57 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   // place is given in finger widths.
   std::array<float, kFingerCount> pip_dist{};
   float fw = fw0;
+  const float sd = static_cast<float>(options.crease_search_fw);
   for (int iter = 0; iter < 2; ++iter) {
+    // The four PIPs together: each finger's expected tip-to-PIP distance is scaled by one common
+    // factor k for the hand (its own finger width and build), so that creases found clearly on
+    // some fingers pull a finger without a clear crease (or with a stronger one elsewhere) to its
+    // proportionate place. k has a prior spread of 0.12 (the finger width's error); each finger
+    // keeps its own spread `sd` around k times its expectation.
+    std::array<CreaseProfile, kFingerCount> prof;
+    std::array<float, kFingerCount> prior{};
     for (int f = 1; f < kFingerCount; ++f) {
       const int li = f - 1;
-      float prior = static_cast<float>(options.pip_fw[li]) * fw;
-      if (open[f]) prior = 0.5f * (prior + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
-      pip_dist[f] = creaseRefine(grey, tips[f], axes[f].dir, prior, fw,
-                                 static_cast<float>(options.crease_search_fw) * fw);
-      widths[f] = widthAt(thumb_side[f], little_side[f], tips[f], axes[f].dir, pip_dist[f]);
+      prior[f] = static_cast<float>(options.pip_fw[li]) * fw;
+      if (open[f])
+        prior[f] = 0.5f * (prior[f] + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
+      if (sd > 0.f) prof[f] = creaseProfile(grey, tips[f], axes[f].dir, fw, 1.5f * prior[f] + fw);
     }
-    // The unit is the middle finger's width; index and ring are about as wide, the little finger
-    // is clearly narrower and not used.
+    if (sd > 0.f) {
+      float best_total = -1e9f;
+      for (float k = 0.75f; k <= 1.35f; k += 0.01f) {
+        float total = -0.5f * ((k - 1.f) / 0.12f) * ((k - 1.f) / 0.12f);
+        std::array<float, kFingerCount> at{};
+        for (int f = 1; f < kFingerCount; ++f) {
+          const float c = k * prior[f];
+          const auto [pos, score] =
+              pipOnCreases(prof[f], c, sd * fw, static_cast<float>(options.dip_of_pip[f - 1]),
+                           c - 3.5f * sd * fw, c + 3.5f * sd * fw);
+          at[f] = pos, total += score;
+        }
+        if (total > best_total) best_total = total, pip_dist = at;
+      }
+    } else {
+      pip_dist = prior;
+    }
+    // A finger is widest at its PIP knuckle and narrows towards the tip. Where the PIP estimate
+    // falls short (a low first width), the width measured there is low too and would hold the
+    // estimate short; the widest section from the estimate to a fifth beyond it breaks that loop
+    // and, with the PIP found, is its own width.
+    for (int f = 1; f < kFingerCount; ++f) {
+      widths[f] = 0.f;
+      if (!bands[f].valid) continue;
+      for (float m = 1.f; m <= 1.201f; m += 0.05f)
+        widths[f] = std::max(widths[f], bands[f].widthAt(m * pip_dist[f] + band_shift[f]));
+    }
+    // FW is the middle finger's width across its PIP; failing that, the others' scaled to it.
     float next = widths[2];
     if (!(next > 0.5f * fw && next < 1.6f * fw)) {
       std::vector<float> ok;
-      for (int f = 1; f < 4; ++f)
-        if (widths[f] > 0.5f * fw && widths[f] < 1.6f * fw) ok.push_back(widths[f]);
+      for (int f = 1; f < kFingerCount; ++f) {
+        const float w = widths[f] / kWidthOfMiddle[f - 1];
+        if (w > 0.5f * fw && w < 1.6f * fw) ok.push_back(w);
+      }
       if (ok.empty()) {
         next = fw;
       } else {
@@ -230,8 +308,16 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     const int li = f - 1;
     const cv::Point2f d = axes[f].dir, tip = tips[f];
     const float dp = pip_dist[f];
-    float dm = dp * (1.f + static_cast<float>(options.mcp_of_pip[li]));
-    if (open[f]) dm = 0.5f * (dm + lengths[f] + static_cast<float>(options.mcp_gap_fw) * fw);
+    // The MCP continues the finger beyond the PIP by a fixed fraction of the tip-to-PIP distance
+    // (the phalanges' proportions; in the labels this ratio varies by only 0.05, while the MCP's
+    // distance beyond the gaps varies by 0.3 FW). Without a band the gaps' level is all there is.
+    // Where the finger's webs are open, their level is a second, independent estimate: the two are
+    // weighted (mcp_gap_weight) by about the inverse of their spreads (PIP-based: the ratio's
+    // 0.12 FW plus twice the PIP's error; web-based: 0.3 FW in the labels plus the web's error).
+    const float dm_pip = dp * (1.f + static_cast<float>(options.mcp_of_pip[li]));
+    const float dm_web = lengths[f] + static_cast<float>(options.mcp_gap_fw) * fw;
+    const float w_web = open[f] ? static_cast<float>(options.mcp_gap_weight) : 0.f;
+    const float dm = bands[f].valid ? (1.f - w_web) * dm_pip + w_web * dm_web : dm_web;
     FingerResult& fr = out.fingers[f];
     const float gap_conf =
         0.5f * (tg.gap_confidence[std::max(0, f - 1)] + tg.gap_confidence[std::min(3, f)]);
@@ -247,66 +333,84 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     fr.width_px = widths[f];
   }
 
-  // Thumb: follow its centre line from the tip by maximising the distance to the hand edge across
-  // the line, starting along the midline of its two edges.
+  // Thumb: two bands, as the thumb bends at its IP joint (by up to about 25 degrees in the
+  // labels). The distal band starts from the tip towards the thumb's base (between the web and the
+  // outline on the outer side as far from the tip); the IP lies on its creases near the expected
+  // distance; the proximal band continues from the IP and carries the MCP.
   {
     FingerResult& fr = out.fingers[0];
     const cv::Point2f tip0 = tg.tips[0];
-    const auto index_side = sidePolyline(tg, tg.tip_at[0], s, tg.gap_at[0], nullptr, 4.0 * fw);
-    const auto outer_side = sidePolyline(tg, tg.tip_at[0], -s, -1, nullptr, 4.0 * fw);
-    const cv::Point2f dir0 = normalized(frame.palm_centre - tip0);
-    const Axis ax = centreLine(index_side, outer_side, tip0, dir0, 0.5f * fw, 1.6f * fw, 1.f);
-    const cv::Point2f tip =
-        ax.sections >= 2 ? tipOnAxis(tg, tg.tip_at[0], ax, std::max(2, static_cast<int>(0.5f * fw)))
-                         : tip0;
-    std::vector<cv::Point2f> line{tip};
-    cv::Point2f p = tip, d = ax.dir;
-    const float total = static_cast<float>(options.thumb_mcp_fw) * fw * 1.05f;
-    const int search = std::max(1, static_cast<int>(std::lround(0.3f * fw)));
-    float len = 0.f;
-    // Beyond the thumb-index web the ridge runs into the palm: from there keep the direction.
-    const float web_level = dot(tg.gaps[0] - tip, ax.dir);
-    while (len < total) {
-      const cv::Point2f q = perp(d);
-      cv::Point2f next = p + d;
-      if (dot(next - tip, ax.dir) < web_level) {
-        float best = -1.f;
-        cv::Point2f best_p = next;
-        for (int j = -search; j <= search; ++j) {
-          const cv::Point2f c = p + d + static_cast<float>(j) * 0.5f * q;
-          const float v =
-              sampleBilinear(frame.distance, c) - 0.02f * std::abs(static_cast<float>(j));
-          if (v > best) best = v, best_p = c;
-        }
-        next = best_p;
-        d = normalized(0.85f * d + 0.15f * normalized(next - p));
-        next = p + d;
+    const float tw = kThumbWidthOfMiddle * fw;
+    const double web = cv::norm(tg.gaps[0] - tip0);
+    const cv::Point2f base = 0.5f * (tg.gaps[0] + outlineAtDistance(tg, tg.tip_at[0], -s, web));
+    const cv::Point2f dir0 = normalized(base - tip0);
+    FingerBandOptions distal;
+    distal.from_fw = 0.5f, distal.to_fw = 2.0f, distal.fit_to_fw = 1.6f, distal.max_turn_deg = 25.f;
+    const FingerBand bd =
+        traceFingerBand(grey, frame.hand_mask, tip0, dir0, tw, static_cast<float>(web), distal);
+    cv::Point2f tip = tip0, d = dir0;
+    if (bd.valid) {
+      d = bd.dir;
+      // Seen from above, the thumb lies on its side and its cap is lopsided: its end is the
+      // outline point furthest along the axis (annotators mark it there), not where the axis
+      // crosses the outline.
+      const int n = static_cast<int>(tg.contour.size());
+      const int window = std::max(2, static_cast<int>(0.8f * tw));
+      float best = 1e9f;
+      for (int k = std::max(0, tg.tip_at[0] - window); k <= std::min(n - 1, tg.tip_at[0] + window);
+           ++k) {
+        const cv::Point2f v = tg.contour[k] - bd.tip;
+        if (std::abs(cross(d, v)) > 0.6f * tw) continue;
+        if (dot(v, d) < best) best = dot(v, d), tip = tg.contour[k];
       }
-      len += 1.f;
-      p = next;
-      line.push_back(p);
+      if (cv::norm(tip - tip0) > 0.5f * tw) tip = tip0;
     }
-    auto along = [&](float a) {
-      float acc = 0.f;
-      for (std::size_t i = 1; i < line.size(); ++i) {
-        const float seg = static_cast<float>(cv::norm(line[i] - line[i - 1]));
-        if (acc + seg >= a)
-          return line[i - 1] + ((a - acc) / std::max(seg, 1e-6f)) * (line[i] - line[i - 1]);
-        acc += seg;
-      }
-      return line.back();
+    const float ip_prior = static_cast<float>(options.thumb_ip_fw) * fw;
+    // The IP lies on the band's axis, `ip` beyond the level of the tip, on its creases.
+    const cv::Point2f axis_tip = bd.valid ? bd.tip + dot(tip - bd.tip, d) * d : tip;
+    const float ip =
+        sd > 0.f ? pipOnCreases(creaseProfile(grey, axis_tip, d, fw, ip_prior + 1.5f * fw),
+                                ip_prior, sd * fw, 0.f, ip_prior - 0.8f * fw, ip_prior + 0.8f * fw)
+                       .first
+                 : ip_prior;
+    const cv::Point2f ip_pos = axis_tip + ip * d;
+    const float ip_to_mcp =
+        std::max(0.2f * fw, static_cast<float>(options.thumb_mcp_fw) * fw - ip_prior);
+    FingerBandOptions proximal;
+    proximal.from_fw = 0.2f, proximal.to_fw = 1.6f, proximal.fit_to_fw = 1.4f,
+    proximal.max_turn_deg = 30.f;
+    const FingerBand bp =
+        traceFingerBand(grey, frame.hand_mask, ip_pos, d, tw, 1.5f * ip_to_mcp, proximal);
+    cv::Point2f dp = d, ip_on_axis = ip_pos;
+    if (bp.valid) dp = bp.dir, ip_on_axis = bp.tip;
+    // The thumb never lies across the index: a proximal band that would carry the MCP over the
+    // index's axis (the thumb pressed against the index, its band running on into the palm) gives
+    // way to the distal direction, turned away from the index as far as needed.
+    const FingerResult& index = out.fingers[1];
+    auto crossesIndex = [&](cv::Point2f mcp) {
+      return segmentsCross(tip, mcp, index.tip.pos, index.mcp.pos) ||
+             segmentsCross(ip_on_axis, mcp, index.tip.pos, index.mcp.pos);
     };
+    if (crossesIndex(ip_on_axis + ip_to_mcp * dp)) {
+      dp = d;
+      const float away =
+          cross(index.mcp.pos - index.tip.pos, tip - index.tip.pos) > 0.f ? 1.f : -1.f;
+      for (int step = 1; step <= 6 && crossesIndex(ip_on_axis + ip_to_mcp * dp); ++step) {
+        const float a = away * static_cast<float>(step * 5.0 * CV_PI / 180.0);
+        dp = {d.x * std::cos(a) - d.y * std::sin(a), d.x * std::sin(a) + d.y * std::cos(a)};
+      }
+    }
+    const cv::Point2f mcp_pos = ip_on_axis + ip_to_mcp * dp;
     const float conf = std::min(tg.tip_confidence[0], static_cast<float>(tg.thumb_confidence));
     fr.tip = kp(tip, tg.tip_confidence[0]);
-    fr.pip = kp(along(static_cast<float>(options.thumb_ip_fw) * fw), conf);
-    fr.mcp = kp(along(static_cast<float>(options.thumb_mcp_fw) * fw), 0.7f * conf);
+    fr.pip = kp(ip_pos, conf * (bd.valid ? 1.f : 0.7f));
+    fr.mcp = kp(mcp_pos, 0.7f * conf * (bp.valid ? 1.f : 0.7f));
     fr.dip = Keypoint{};
     fr.base = fr.mcp.pos;
     fr.direction = normalized(tip - fr.mcp.pos);
-    fr.length_px = static_cast<float>(options.thumb_mcp_fw) * fw;
-    fr.width_px =
-        widthAt(index_side, outer_side, tip, ax.dir, static_cast<float>(options.thumb_ip_fw) * fw);
-    fr.centre_line = std::move(line);
+    fr.length_px = cv::norm(ip_pos - tip) + cv::norm(mcp_pos - ip_pos);
+    fr.width_px = bd.valid ? bd.widthAt(ip + dot(tip - bd.tip, bd.dir) * -1.f) : 0.f;
+    fr.centre_line = {tip, ip_pos, mcp_pos};
   }
   return out;
 }
