@@ -13,9 +13,11 @@ add_library(fj_ui
   background_dialog.cpp
   cv_qt.cpp
   detection_panel.cpp
+  detector_option_strings.cpp
   evaluation_view.cpp
   first_start_wizard.cpp
   gui_startup.cpp
+  language.cpp
   live_view.cpp
   main_window.cpp
   palette.cpp

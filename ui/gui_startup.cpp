@@ -5,15 +5,14 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
-#include <QLibraryInfo>
 #include <QSettings>
 #include <QSocketNotifier>
 #include <QTimer>
-#include <QTranslator>
 #include <csignal>
 #include <cstdio>
 
 #include "first_start_wizard.h"
+#include "language.h"
 #include "main_window.h"
 #include "patient_window.h"
 #include "settings_keys.h"
@@ -126,18 +125,10 @@ StartupOptions parseCommandLine(QApplication& app, QCommandLineParser& parser) {
   return o;
 }
 
-void installTranslators(QApplication& app, const QString& language) {
-  const QString lang =
-      !language.isEmpty() ? language : QSettings().value(keys::kLanguage).toString();
-  const QLocale locale = lang.isEmpty() ? QLocale::system() : QLocale(lang);
-  auto* qt = new QTranslator(&app);
-  if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
-               QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-    QApplication::installTranslator(qt);
-  auto* own = new QTranslator(&app);
-  if (own->load(locale, QStringLiteral("fingerjoint"), QStringLiteral("_"),
-                QStringLiteral(":/i18n")))
-    QApplication::installTranslator(own);
+void installTranslators(QApplication&, const QString& language) {
+  // --language wins over the stored choice for this run only; neither set: the system locale.
+  setApplicationLanguage(!language.isEmpty() ? language
+                                             : QSettings().value(keys::kLanguage).toString());
 }
 
 void runStartup(MainWindow& window, const StartupOptions& o) {

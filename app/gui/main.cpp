@@ -17,9 +17,10 @@ int main(int argc, char** argv) {
 
   QApplication app(argc, argv);
   fj::ui::initialiseApplication(app);
+  fj::ui::installTranslators(app, QString());  // stored or system language: --help is translated
   QCommandLineParser parser;
   const fj::ui::StartupOptions startup = fj::ui::parseCommandLine(app, parser);
-  fj::ui::installTranslators(app, startup.language);
+  if (!startup.language.isEmpty()) fj::ui::installTranslators(app, startup.language);
   fj::ui::MainWindow window;
   fj::ui::runStartup(window, startup);
   return app.exec();

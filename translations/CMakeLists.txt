@@ -1,0 +1,21 @@
+# Translations of the user interface (ui/ and ui/labelling/). lrelease runs in every build and the
+# .qm files are embedded into fj_ui's resources under :/i18n, where installTranslators() and the
+# patient window look for them, so nothing is installed beside the executables.
+# lupdate runs only on request, never in a normal build:
+#   cmake --build build --target update_translations
+# rescans the sources and updates the .ts files in this folder (then translate in Linguist).
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+
+file(GLOB fj_translated_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
+  ${PROJECT_SOURCE_DIR}/ui/labelling/*.cpp ${PROJECT_SOURCE_DIR}/ui/labelling/*.h)
+
+# Source locations are left out of the .ts files so that an edit elsewhere in a source file does
+# not change them (several people edit ui/ at the same time).
+qt_add_translations(fj_ui
+  TS_FILES fingerjoint_da.ts fingerjoint_de.ts
+  RESOURCE_PREFIX /i18n
+  SOURCES ${fj_translated_sources}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core
+  LUPDATE_OPTIONS -locations none
+  LRELEASE_OPTIONS -silent)
