@@ -1,6 +1,8 @@
 #include "patient_window.h"
 
+#include <QCoreApplication>
 #include <QEvent>
+#include <QFontMetricsF>
 #include <QGuiApplication>
 #include <QKeyEvent>
 #include <QPainter>
@@ -50,42 +52,95 @@ QColor stateColor(core::GuidanceState s) {
 
 }  // namespace
 
+namespace {
+// The context of the patient's texts (as PatientWindow::tr would use), looked up through the
+// patient's own language.
+constexpr char kContext[] = "fj::ui::PatientWindow";
+}  // namespace
+
 QString guidanceMessage(const core::StabilityUpdate& u, std::optional<core::Handedness> expected,
-                        double hold_time_s) {
+                        double hold_time_s, const PatientLanguage* language) {
   using core::GuidanceState;
+  const auto t = [language](const char* source, int n = -1) {
+    return language ? language->translate(kContext, source, n)
+                    : QCoreApplication::translate(kContext, source, nullptr, n);
+  };
   const bool left = expected && *expected == core::Handedness::Left;
   const bool right = expected && *expected == core::Handedness::Right;
   switch (u.state) {
     case GuidanceState::NoHand:
-      if (left) return PatientWindow::tr("Place your left hand inside the frame");
-      if (right) return PatientWindow::tr("Place your right hand inside the frame");
-      return PatientWindow::tr("Place your hand inside the frame");
+      if (left)
+        return t(
+            QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Place your left hand inside the frame"));
+      if (right)
+        return t(
+            QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Place your right hand inside the frame"));
+      return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Place your hand inside the frame"));
     case GuidanceState::PartlyOutside:
-      return PatientWindow::tr("Move your hand fully inside the frame");
+      return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Move your hand fully inside the frame"));
     case GuidanceState::WrongHand:
-      if (left) return PatientWindow::tr("Please use your left hand");
-      return PatientWindow::tr("Please use your right hand");
+      if (left) return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Please use your left hand"));
+      return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Please use your right hand"));
     case GuidanceState::NotAccepted:
       for (core::Reason r : u.reasons)
         if (r == core::Reason::FingersCross || r == core::Reason::FingerSpreadImplausible)
-          return PatientWindow::tr("Keep your fingers straight and a little apart");
-      return PatientWindow::tr("Spread your fingers a little");
+          return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow",
+                                     "Keep your fingers straight and a little apart"));
+      return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Spread your fingers a little"));
     case GuidanceState::Moving:
-      return PatientWindow::tr("Hold still");
+      return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Hold still"));
     case GuidanceState::HoldingStill: {
       const int left_s = static_cast<int>(std::ceil(std::max(0.0, hold_time_s - u.held_s)));
-      return PatientWindow::tr("Hold still — %n s", nullptr, std::max(1, left_s));
+      return t(QT_TRANSLATE_N_NOOP("fj::ui::PatientWindow", "Hold still — %n s"),
+               std::max(1, left_s));
     }
     case GuidanceState::Stable:
-      return PatientWindow::tr("Thank you — keep your hand still while the scan runs");
+      return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow",
+                                 "Thank you — keep your hand still while the scan runs"));
   }
   return {};
 }
 
+QRectF patientMessageBox(QSize window) {
+  const int W = window.width(), H = window.height();
+  const int text_h = std::max(48, H / 5);
+  return {W * 0.03, H - text_h - H * 0.02, W * 0.94, double(text_h)};
+}
+
+QFont patientMessageFont(QFont font, const QString& text, QSize window) {
+  const QRectF box = patientMessageBox(window);
+  font.setBold(true);
+  const int largest = std::max(18, int(box.height()) / 3);
+  for (int px = largest; px > kSmallestMessagePx; px -= std::max(1, px / 16)) {
+    font.setPixelSize(px);
+    const QRectF needed =
+        QFontMetricsF(font).boundingRect(box, Qt::AlignCenter | Qt::TextWordWrap, text);
+    if (needed.width() <= box.width() && needed.height() <= box.height()) return font;
+  }
+  font.setPixelSize(kSmallestMessagePx);
+  return font;
+}
+
 PatientWindow::PatientWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
-  setWindowTitle(tr("FingerJoint — patient view"));
   setMinimumSize(480, 360);
-  setAccessibleName(tr("Patient guidance"));
+  retranslate();
+}
+
+QString PatientWindow::text(const char* source) const {
+  return language_.translate(kContext, source);
+}
+
+void PatientWindow::setLanguage(const QString& code) {
+  language_.setLanguage(code);
+  if (speech_) speech_->setLocale(QLocale(language_.effectiveLanguage()));
+  retranslate();
+  update();
+}
+
+void PatientWindow::retranslate() {
+  setWindowTitle(text(QT_TR_NOOP("FingerJoint — patient view")));
+  setAccessibleName(text(QT_TR_NOOP("Patient guidance")));
+  spoken_.clear();  // say the prompt again, in the new language
   refreshMessage();
 }
 
@@ -120,7 +175,7 @@ void PatientWindow::setSpeechEnabled(bool enabled) {
   speech_enabled_ = enabled;
   if (enabled && !speech_) {
     speech_ = new QTextToSpeech(this);  // without an engine it stays in the error state, harmlessly
-    speech_->setLocale(locale());
+    speech_->setLocale(QLocale(language_.effectiveLanguage()));
   }
   spoken_.clear();
   refreshMessage();
@@ -142,7 +197,7 @@ void PatientWindow::showOnScreen(int index, bool full_screen) {
 }
 
 void PatientWindow::refreshMessage() {
-  message_ = guidanceMessage(update_, expected_, hold_time_s_);
+  message_ = guidanceMessage(update_, expected_, hold_time_s_, &language_);
   // Speak a new kind of prompt only (not every second of the count-down).
   const QString key = QString::number(static_cast<int>(update_.state)) + message_.left(12);
   if (speech_enabled_ && speech_ && key != spoken_ && speech_->state() != QTextToSpeech::Error) {
@@ -153,9 +208,9 @@ void PatientWindow::refreshMessage() {
 }
 
 void PatientWindow::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) {
-    setWindowTitle(tr("FingerJoint — patient view"));
-    refreshMessage();
+  if (e->type() == QEvent::LanguageChange && language_.language().isEmpty()) {
+    if (speech_) speech_->setLocale(QLocale(language_.effectiveLanguage()));
+    retranslate();  // follows the operator's language
   }
   QWidget::changeEvent(e);
 }
@@ -225,7 +280,7 @@ void PatientWindow::paintEvent(QPaintEvent*) {
     QFont f = font();
     f.setPixelSize(std::max(14, H / 24));
     p.setFont(f);
-    p.drawText(view_box, Qt::AlignCenter, tr("Waiting for the camera…"));
+    p.drawText(view_box, Qt::AlignCenter, text(QT_TR_NOOP("Waiting for the camera…")));
   }
 
   // Progress ring while holding still; full when stable.
@@ -238,12 +293,9 @@ void PatientWindow::paintEvent(QPaintEvent*) {
     p.drawArc(ring, 90 * 16, -static_cast<int>(360 * 16 * progress_));
   }
 
-  // The message, large and high-contrast.
-  QFont f = font();
-  f.setPixelSize(std::max(18, text_h / 3));
-  f.setBold(true);
-  p.setFont(f);
-  const QRectF text_box(W * 0.03, H - text_h - H * 0.02, W * 0.94, text_h);
+  // The message, large and high-contrast; smaller only where a long sentence needs it.
+  const QRectF text_box = patientMessageBox(size());
+  p.setFont(patientMessageFont(font(), message_, size()));
   p.fillRect(text_box, QColor(0, 0, 0));
   p.setPen(accent);
   p.drawText(text_box, Qt::AlignCenter | Qt::TextWordWrap, message_);
