@@ -1,6 +1,7 @@
 #include "evaluation_view.h"
 
 #include <QCheckBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -33,22 +34,22 @@ std::optional<std::filesystem::path> optionalPath(const QLineEdit* e) {
 
 EvaluationView::EvaluationView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout;
-  labels_ = pathRow(tr("Labels (COCO JSON):"), false, form);
-  images_ = pathRow(tr("Images folder (optional):"), true, form);
-  background_ = pathRow(tr("Empty-table frame for all (optional):"), false, form);
-  boxes_ = pathRow(tr("Fingertip boxes (optional):"), false, form);
-  subjects_ = pathRow(tr("Subjects table (optional):"), false, form);
-  backgrounds_ = pathRow(tr("Per-subject empty tables (optional):"), true, form);
-  verify_ = new QCheckBox(tr("Verification on"), this);
+  auto* form = form_ = new QFormLayout;
+  labels_ = pathRow(false, form);
+  images_ = pathRow(true, form);
+  background_ = pathRow(false, form);
+  boxes_ = pathRow(false, form);
+  subjects_ = pathRow(false, form);
+  backgrounds_ = pathRow(true, form);
+  verify_ = new QCheckBox(this);
   verify_->setChecked(true);
   form->addRow(QString(), verify_);
   layout->addLayout(form);
 
   auto* buttons = new QHBoxLayout;
-  run_button_ = new QPushButton(tr("Run evaluation"), this);
-  cancel_button_ = new QPushButton(tr("Cancel"), this);
-  export_button_ = new QPushButton(tr("Save report…"), this);
+  run_button_ = new QPushButton(this);
+  cancel_button_ = new QPushButton(this);
+  export_button_ = new QPushButton(this);
   cancel_button_->setEnabled(false);
   export_button_->setEnabled(false);
   buttons->addWidget(run_button_);
@@ -61,12 +62,13 @@ EvaluationView::EvaluationView(QWidget* parent) : QWidget(parent) {
   status_->setWordWrap(true);
   layout->addWidget(progress_);
   layout->addWidget(status_);
-  auto* results = new QTabWidget(this);
+  auto* results = results_ = new QTabWidget(this);
   summary_ = new QTextBrowser(this);
-  results->addTab(summary_, tr("Summary"));
+  results->addTab(summary_, QString());
   charts_ = new QTabWidget(this);
-  results->addTab(charts_, tr("Figures"));
+  results->addTab(charts_, QString());
   layout->addWidget(results, 1);
+  retranslate();
 
   connect(run_button_, &QPushButton::clicked, this, &EvaluationView::start);
   connect(cancel_button_, &QPushButton::clicked, this, &EvaluationView::cancel);
@@ -78,20 +80,48 @@ EvaluationView::~EvaluationView() {
   if (worker_.joinable()) worker_.join();
 }
 
-QLineEdit* EvaluationView::pathRow(const QString& label, bool folder, QFormLayout* form) {
+void EvaluationView::retranslate() {
+  const std::pair<QLineEdit*, const char*> rows[] = {
+      {labels_, QT_TR_NOOP("Labels (COCO JSON):")},
+      {images_, QT_TR_NOOP("Images folder (optional):")},
+      {background_, QT_TR_NOOP("Empty-table frame for all (optional):")},
+      {boxes_, QT_TR_NOOP("Fingertip boxes (optional):")},
+      {subjects_, QT_TR_NOOP("Subjects table (optional):")},
+      {backgrounds_, QT_TR_NOOP("Per-subject empty tables (optional):")}};
+  for (const auto& [edit, text] : rows) {
+    if (auto* l = qobject_cast<QLabel*>(form_->labelForField(edit->parentWidget())))
+      l->setText(tr(text));
+    for (auto* b : edit->parentWidget()->findChildren<QPushButton*>()) b->setText(tr("Browse…"));
+  }
+  verify_->setText(tr("Verification on"));
+  run_button_->setText(tr("Run evaluation"));
+  cancel_button_->setText(tr("Cancel"));
+  export_button_->setText(tr("Save report…"));
+  results_->setTabText(0, tr("Summary"));
+  results_->setTabText(1, tr("Figures"));
+}
+
+void EvaluationView::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(e);
+}
+
+QLineEdit* EvaluationView::pathRow(bool folder, QFormLayout* form) {
   auto* row = new QWidget(this);
   auto* h = new QHBoxLayout(row);
   h->setContentsMargins(0, 0, 0, 0);
   auto* edit = new QLineEdit(row);
-  auto* browse = new QPushButton(tr("Browse…"), row);
+  auto* browse = new QPushButton(row);
   h->addWidget(edit, 1);
   h->addWidget(browse);
-  connect(browse, &QPushButton::clicked, this, [this, edit, folder, label] {
+  connect(browse, &QPushButton::clicked, this, [this, edit, folder, form, row] {
+    auto* l = qobject_cast<QLabel*>(form->labelForField(row));
+    const QString label = l ? l->text() : QString();
     const QString p = folder ? QFileDialog::getExistingDirectory(this, label, edit->text())
                              : QFileDialog::getOpenFileName(this, label, edit->text());
     if (!p.isEmpty()) edit->setText(p);
   });
-  form->addRow(label, row);
+  form->addRow(new QLabel(this), row);
   return edit;
 }
 

@@ -38,10 +38,14 @@ class EvaluationView : public QWidget {
  signals:
   void finished(bool ok, const QString& message);
 
+ protected:
+  void changeEvent(QEvent*) override;
+
  private:
+  void retranslate();
   void onProgress(int done, int total, const QString& file);
   void onFinished(std::shared_ptr<core::EvalRun> run, const QString& error);
-  QLineEdit* pathRow(const QString& label, bool folder, QFormLayout* form);
+  QLineEdit* pathRow(bool folder, QFormLayout* form);
 
   QLineEdit *labels_ = nullptr, *images_ = nullptr, *background_ = nullptr, *boxes_ = nullptr,
             *subjects_ = nullptr, *backgrounds_ = nullptr;
@@ -51,6 +55,8 @@ class EvaluationView : public QWidget {
   QLabel* status_ = nullptr;
   QTextBrowser* summary_ = nullptr;
   QTabWidget* charts_ = nullptr;
+  QTabWidget* results_ = nullptr;
+  QFormLayout* form_ = nullptr;
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   bool running_ = false;

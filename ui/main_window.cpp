@@ -23,6 +23,7 @@
 #include "detection_panel.h"
 #include "detector/errors.h"
 #include "evaluation_view.h"
+#include "language.h"
 #include "patient_window.h"
 #include "settings_dialog.h"
 #include "settings_keys.h"
@@ -311,7 +312,11 @@ void MainWindow::retranslate() {
 }
 
 void MainWindow::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::LanguageChange) retranslate();
+  if (e->type() == QEvent::LanguageChange) {
+    retranslate();
+    refreshSessionList();
+    ready_label_->setText(controller_.readyToScan() ? tr("READY TO SCAN") : tr("Not ready"));
+  }
   QMainWindow::changeEvent(e);
 }
 
@@ -460,6 +465,10 @@ void MainWindow::openSettings() {
               st.setValue(keys::kStabilityHoldS, o.hold_time_s);
               st.setValue(keys::kStabilityMinFrames, o.min_frames);
             });
+    connect(settings_, &SettingsDialog::operatorLanguageChanged, this,
+            [](const QString& code) { setApplicationLanguage(code); });
+    connect(settings_, &SettingsDialog::patientLanguageChanged, patient_,
+            &PatientWindow::setLanguage);
   }
   settings_->show();
   settings_->raise();
@@ -569,6 +578,7 @@ void MainWindow::restoreSettings() {
   if (!patient.isEmpty()) patient_->restoreGeometry(patient);
   ui_->mirror->setChecked(st.value(keys::kPatientMirror, true).toBool());
   ui_->speech->setChecked(st.value(keys::kSpeech, false).toBool());
+  patient_->setLanguage(st.value(keys::kPatientLanguage).toString());
   const QStringList off = st.value(keys::kLayers).toStringList();
   for (std::size_t i = 0; i < ui_->layers.size(); ++i)
     if (off.contains(QString::number(i))) ui_->layers[i].first->setChecked(false);

@@ -1,6 +1,7 @@
 #include "settings_dialog.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -9,12 +10,15 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "detector/errors.h"
+#include "language.h"
+#include "settings_keys.h"
 
 namespace fj::ui {
 
@@ -37,7 +41,13 @@ namespace {
 
 QString unitSuffix(const std::string& unit) {
   if (unit.empty() || unit == "ratio" || unit == "fraction") return {};
-  return QStringLiteral(" ") + QString::fromStdString(unit);
+  return QStringLiteral(" ") + QCoreApplication::translate("DetectorUnits", unit.c_str());
+}
+
+QString languageName(const QString& code) {
+  for (const LanguageInfo& l : availableLanguages())
+    if (l.code == code) return l.name;
+  return code;
 }
 
 int decimalsFor(const core::ParameterInfo& p) {
@@ -50,7 +60,6 @@ int decimalsFor(const core::ParameterInfo& p) {
 SettingsDialog::SettingsDialog(const core::DetectorOptions& detector,
                                const core::StabilityOptions& stability, QWidget* parent)
     : QDialog(parent), detector_(detector), stability_(stability) {
-  setWindowTitle(tr("Settings"));
   auto* layout = new QVBoxLayout(this);
   tabs_ = new QTabWidget(this);
   layout->addWidget(tabs_);
@@ -65,22 +74,30 @@ SettingsDialog::SettingsDialog(const core::DetectorOptions& detector,
       auto* scroll = new QScrollArea;
       scroll->setWidget(page);
       scroll->setWidgetResizable(true);
-      tabs_->addTab(scroll, groupTitle(current_group));
+      tabs_->addTab(scroll, QString());
+      retranslators_.push_back([this, scroll, g = current_group] {
+        tabs_->setTabText(tabs_->indexOf(scroll), groupTitle(g));
+      });
     }
-    const core::DetectorOptions defaults;
-    const QString tip = tr("%1\nKey: %2\nDefault: %3%4\nRange: %5 to %6")
-                            .arg(parameterDescription(p), QString::fromStdString(p.key))
-                            .arg(p.get(defaults))
-                            .arg(unitSuffix(p.unit))
-                            .arg(p.min)
-                            .arg(p.max);
-    auto* label = new QLabel(parameterDescription(p));
+    auto* label = new QLabel;
     label->setWordWrap(true);
-    label->setToolTip(tip);
     const core::ParameterInfo* info = &p;
+    const auto tip = [info] {
+      const core::DetectorOptions defaults;
+      return tr("%1\nKey: %2\nDefault: %3%4\nRange: %5 to %6")
+          .arg(parameterDescription(*info), QString::fromStdString(info->key))
+          .arg(info->get(defaults))
+          .arg(unitSuffix(info->unit))
+          .arg(info->min)
+          .arg(info->max);
+    };
     if (p.type == core::ParameterInfo::Type::Boolean) {
       auto* box = new QCheckBox;
-      box->setToolTip(tip);
+      retranslators_.push_back([label, box, tip, info] {
+        label->setText(parameterDescription(*info));
+        label->setToolTip(tip());
+        box->setToolTip(tip());
+      });
       box->setObjectName(QString::fromStdString(p.key));
       form->addRow(label, box);
       loaders_.push_back([this, box, info] { box->setChecked(info->get(detector_) != 0.0); });
@@ -96,8 +113,12 @@ SettingsDialog::SettingsDialog(const core::DetectorOptions& detector,
       spin->setDecimals(p.type == core::ParameterInfo::Type::Integer ? 0 : decimalsFor(p));
       spin->setSingleStep(p.type == core::ParameterInfo::Type::Integer ? 1.0
                                                                        : (p.max - p.min) / 100.0);
-      spin->setSuffix(unitSuffix(p.unit));
-      spin->setToolTip(tip);
+      retranslators_.push_back([label, spin, tip, info] {
+        label->setText(parameterDescription(*info));
+        label->setToolTip(tip());
+        spin->setToolTip(tip());
+        spin->setSuffix(unitSuffix(info->unit));
+      });
       spin->setKeyboardTracking(false);
       form->addRow(label, spin);
       loaders_.push_back([this, spin, info] { spin->setValue(info->get(detector_)); });
@@ -124,26 +145,29 @@ SettingsDialog::SettingsDialog(const core::DetectorOptions& detector,
     auto* page = new QWidget;
     auto* f = new QFormLayout(page);
     struct Row {
-      QString label;
+      const char* label;
       double min, max, step;
-      QString suffix;
+      const char* suffix;
       double core::StabilityOptions::*real;
     };
     const Row rows[] = {
-        {tr("Largest movement that still counts as still"), 0.5, 100, 0.5, tr(" px"),
-         &core::StabilityOptions::tolerance_px},
-        {tr("The same for 3D joints (stereo)"), 0.5, 100, 0.5, tr(" mm"),
+        {QT_TR_NOOP("Largest movement that still counts as still"), 0.5, 100, 0.5,
+         QT_TR_NOOP(" px"), &core::StabilityOptions::tolerance_px},
+        {QT_TR_NOOP("The same for 3D joints (stereo)"), 0.5, 100, 0.5, QT_TR_NOOP(" mm"),
          &core::StabilityOptions::tolerance_mm},
-        {tr("How long the hand must be held still"), 0, 60, 0.5, tr(" s"),
+        {QT_TR_NOOP("How long the hand must be held still"), 0, 60, 0.5, QT_TR_NOOP(" s"),
          &core::StabilityOptions::hold_time_s},
     };
     for (const Row& row : rows) {
       auto* spin = new QDoubleSpinBox;
       spin->setRange(row.min, row.max);
       spin->setSingleStep(row.step);
-      spin->setSuffix(row.suffix);
       spin->setKeyboardTracking(false);
-      f->addRow(row.label, spin);
+      f->addRow(new QLabel, spin);
+      retranslators_.push_back([f, spin, row] {
+        spin->setSuffix(tr(row.suffix));
+        if (auto* l = qobject_cast<QLabel*>(f->labelForField(spin))) l->setText(tr(row.label));
+      });
       const auto member = row.real;
       loaders_.push_back([this, spin, member] { spin->setValue(stability_.*member); });
       connect(spin, &QDoubleSpinBox::valueChanged, this, [this, member](double v) {
@@ -154,14 +178,59 @@ SettingsDialog::SettingsDialog(const core::DetectorOptions& detector,
     }
     auto* frames = new QSpinBox;
     frames->setRange(1, 1000);
-    f->addRow(tr("Consecutive detections needed"), frames);
+    f->addRow(new QLabel, frames);
     loaders_.push_back([this, frames] { frames->setValue(stability_.min_frames); });
     connect(frames, &QSpinBox::valueChanged, this, [this](int v) {
       if (loading_) return;
       stability_.min_frames = v;
       emit stabilityOptionsChanged(stability_);
     });
-    tabs_->addTab(page, tr("Patient guidance"));
+    tabs_->addTab(page, QString());
+    retranslators_.push_back([this, f, frames, page] {
+      tabs_->setTabText(tabs_->indexOf(page), tr("Patient guidance"));
+      if (auto* l = qobject_cast<QLabel*>(f->labelForField(frames)))
+        l->setText(tr("Consecutive detections needed"));
+    });
+  }
+
+  // Languages: the operator's (this window and the main window) and the patient's.
+  {
+    auto* page = new QWidget;
+    auto* f = new QFormLayout(page);
+    QSettings st;
+    const auto combo = [&](const char* key, const QString& object_name) {
+      auto* box = new QComboBox;
+      box->setObjectName(object_name);
+      box->addItem(QString(), QString());  // the "system" / "same as" entry, named in retranslate
+      for (const LanguageInfo& l : availableLanguages()) box->addItem(l.name, l.code);
+      box->setCurrentIndex(std::max(0, box->findData(st.value(QLatin1String(key)).toString())));
+      return box;
+    };
+    operator_language_ = combo(keys::kLanguage, QStringLiteral("operator_language"));
+    patient_language_ = combo(keys::kPatientLanguage, QStringLiteral("patient_language"));
+    f->addRow(new QLabel, operator_language_);
+    f->addRow(new QLabel, patient_language_);
+    connect(operator_language_, &QComboBox::activated, this, [this] {
+      const QString code = operator_language_->currentData().toString();
+      QSettings().setValue(keys::kLanguage, code);
+      emit operatorLanguageChanged(code);
+    });
+    connect(patient_language_, &QComboBox::activated, this, [this] {
+      const QString code = patient_language_->currentData().toString();
+      QSettings().setValue(keys::kPatientLanguage, code);
+      emit patientLanguageChanged(code);
+    });
+    retranslators_.push_back([this, f, page] {
+      tabs_->setTabText(tabs_->indexOf(page), tr("Language"));
+      operator_language_->setItemText(
+          0, tr("As the system (%1)").arg(languageName(resolveLanguage(QString()))));
+      patient_language_->setItemText(0, tr("As the operator window"));
+      if (auto* l = qobject_cast<QLabel*>(f->labelForField(operator_language_)))
+        l->setText(tr("Operator windows:"));
+      if (auto* l = qobject_cast<QLabel*>(f->labelForField(patient_language_)))
+        l->setText(tr("Patient window:"));
+    });
+    tabs_->addTab(page, QString());
   }
 
   auto* buttons =
@@ -171,7 +240,18 @@ SettingsDialog::SettingsDialog(const core::DetectorOptions& detector,
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::accept);
   layout->addWidget(buttons);
   load();
+  retranslate();
   resize(620, 560);
+}
+
+void SettingsDialog::retranslate() {
+  setWindowTitle(tr("Settings"));
+  for (auto& r : retranslators_) r();
+}
+
+void SettingsDialog::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::LanguageChange) retranslate();
+  QDialog::changeEvent(e);
 }
 
 void SettingsDialog::load() {

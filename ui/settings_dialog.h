@@ -11,6 +11,7 @@
 
 class QDoubleSpinBox;
 class QCheckBox;
+class QComboBox;
 class QTabWidget;
 
 namespace fj::ui {
@@ -30,14 +31,25 @@ class SettingsDialog : public QDialog {
  signals:
   void detectorOptionsChanged(const fj::core::DetectorOptions& options);
   void stabilityOptionsChanged(const fj::core::StabilityOptions& options);
+  // A language chosen (and stored in QSettings): a code, or empty for the default (the system's
+  // for the operator, the operator's for the patient).
+  void operatorLanguageChanged(const QString& code);
+  void patientLanguageChanged(const QString& code);
+
+ protected:
+  void changeEvent(QEvent*) override;
 
  private:
   void load();
+  void retranslate();
 
   core::DetectorOptions detector_;
   core::StabilityOptions stability_;
   QTabWidget* tabs_ = nullptr;
-  std::vector<std::function<void()>> loaders_;  // refresh each editor from the options
+  std::vector<std::function<void()>> loaders_;        // refresh each editor from the options
+  std::vector<std::function<void()>> retranslators_;  // set each text in the current language
+  QComboBox* operator_language_ = nullptr;
+  QComboBox* patient_language_ = nullptr;
   bool loading_ = false;
 };
 

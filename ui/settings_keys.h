@@ -10,6 +10,8 @@ inline constexpr char kPatientScreen[] = "patient/screen";
 inline constexpr char kPatientFullScreen[] = "patient/full_screen";
 inline constexpr char kPatientMirror[] = "patient/mirror";
 inline constexpr char kSpeech[] = "patient/speech";
+// Language codes ("da", "de", "en"); empty or absent: the operator's follows the system locale,
+// the patient's follows the operator's.
 inline constexpr char kPatientLanguage[] = "patient/language";
 inline constexpr char kLanguage[] = "ui/language";
 inline constexpr char kLastSource[] = "source/last_kind";    // demo, camera, video, folder
