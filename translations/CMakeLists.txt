@@ -19,3 +19,10 @@ qt_add_translations(fj_ui
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core
   LUPDATE_OPTIONS -locations none
   LRELEASE_OPTIONS -silent)
+
+if(FJ_BUILD_TESTS)
+  # The Danish translation must be complete: no entry left unfinished.
+  add_test(NAME translations_complete
+    COMMAND ${CMAKE_COMMAND} -DTS_FILE=${CMAKE_CURRENT_SOURCE_DIR}/fingerjoint_da.ts
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_complete.cmake)
+endif()
