@@ -19,3 +19,9 @@ fj_add_qttest(session_test)
 fj_add_qttest(settings_dialog_test)
 fj_add_qttest(first_start_wizard_test)
 fj_add_qttest(evaluation_view_test fj_synth)
+fj_add_qttest(translation_test)
+# The same test on a Danish system locale: the default language is Danish.
+add_test(NAME translation_test_danish_locale COMMAND translation_test defaultFollowsTheSystemLocale)
+set_tests_properties(translation_test_danish_locale PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=da_DK.UTF-8;LANGUAGE=;LC_ALL=;LC_MESSAGES=;FJ_EXPECT_SYSTEM_LANGUAGE=da;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/translation_test_danish_config"
+  TIMEOUT 120)
