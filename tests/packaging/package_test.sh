@@ -43,6 +43,11 @@ desktop-file-validate "$root/usr/share/applications/org.fingerjoint.FingerJoint.
 appstreamcli validate --no-net --pedantic "$root/usr/share/metainfo/org.fingerjoint.FingerJoint.metainfo.xml" > /dev/null
 test -s "$root/usr/share/man/man1/fingerjoint.1.gz" && test -s "$root/usr/share/man/man1/fingerjoint-cli.1.gz"
 
+# The translations are embedded: on a Danish locale the installed program speaks Danish.
+da_help=$(env -u LC_ALL -u LANGUAGE LANG=da_DK.UTF-8 XDG_CONFIG_HOME="$scratch/config" \
+  QT_QPA_PLATFORM=offscreen "$gui" --help)
+grep -q "Detektion af fingerled" <<< "$da_help" || { echo "the installed GUI is not Danish on a Danish locale"; echo "$da_help"; exit 1; }
+
 # Every option of every --help must appear in the man page.
 check_options() {  # $1 man page, then the help text on stdin
   local page=$1 missing=0
