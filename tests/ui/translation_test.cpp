@@ -278,6 +278,13 @@ class TranslationTest : public QObject {
     QTRY_COMPARE(d.tabs()->tabText(language_tab), QStringLiteral("Sprog"));  // retranslated
     QCOMPARE(d.windowTitle(), QStringLiteral("Indstillinger"));
     QCOMPARE(d.tabs()->tabText(0), QStringLiteral("Segmentering"));
+    if (const QString shots = qEnvironmentVariable("FJ_SCREENSHOT_DIR"); !shots.isEmpty()) {
+      d.tabs()->setCurrentIndex(language_tab);
+      QCoreApplication::processEvents();  // the layout follows the longer texts
+      QVERIFY(d.grab().save(shots + QStringLiteral("/settings_language_da.png")));
+      d.tabs()->setCurrentIndex(0);
+      QVERIFY(d.grab().save(shots + QStringLiteral("/settings_segmentation_da.png")));
+    }
     QSettings().remove(QLatin1String(ui::keys::kLanguage));
     QSettings().remove(QLatin1String(ui::keys::kPatientLanguage));
   }
