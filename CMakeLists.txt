@@ -40,6 +40,9 @@ endif()
 add_subdirectory(core)
 add_subdirectory(app)
 add_subdirectory(ui)  # always: fj_charts draws the CLI's evaluation plots; widgets need FJ_BUILD_GUI
+if(TARGET fj_ui)
+  add_subdirectory(translations)  # embedded into fj_ui's resources
+endif()
 if(FJ_BUILD_TESTS OR FJ_BUILD_BENCHMARKS)
   add_subdirectory(tests)
 endif()
