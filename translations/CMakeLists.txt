@@ -4,7 +4,7 @@
 # lupdate runs only on request, never in a normal build:
 #   cmake --build build --target update_translations
 # rescans the sources and updates the .ts files in this folder (then translate in Linguist).
-find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core LinguistTools)
 
 file(GLOB fj_translated_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
@@ -12,7 +12,7 @@ file(GLOB fj_translated_sources CONFIGURE_DEPENDS
 
 # Source locations are left out of the .ts files so that an edit elsewhere in a source file does
 # not change them (several people edit ui/ at the same time).
-qt_add_translations(fj_ui
+qt6_add_translations(fj_ui
   TS_FILES fingerjoint_da.ts fingerjoint_de.ts
   RESOURCE_PREFIX /i18n
   SOURCES ${fj_translated_sources}

@@ -1801,6 +1801,10 @@
         <source>The session has recorded joint sets that are not saved. Save them?</source>
         <translation>Sessionen har registrerede ledsæt, der ikke er gemt. Vil du gemme dem?</translation>
     </message>
+    <message>
+        <source>&amp;Labelling tool…</source>
+        <translation>&amp;Annoteringsværktøj…</translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::PatientWindow</name>

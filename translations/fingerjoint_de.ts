@@ -1800,6 +1800,10 @@
         <source>The session has recorded joint sets that are not saved. Save them?</source>
         <translation>Die Sitzung enthält aufgezeichnete Gelenksätze, die nicht gespeichert sind. Speichern?</translation>
     </message>
+    <message>
+        <source>&amp;Labelling tool…</source>
+        <translation>&amp;Annotationswerkzeug…</translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::PatientWindow</name>
