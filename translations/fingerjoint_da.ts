@@ -68,10 +68,6 @@
         <translation>Gaussisk udglatning af håndens kontur før søgningen efter fingerspidser</translation>
     </message>
     <message>
-        <source>How far a fingertip must rise above the gaps beside it</source>
-        <translation>Hvor meget en fingerspids skal rage op over mellemrummene ved siden af</translation>
-    </message>
-    <message>
         <source>How far from the palm centre a fingertip must lie</source>
         <translation>Hvor langt fra håndfladens midte en fingerspids skal ligge</translation>
     </message>
@@ -152,10 +148,6 @@
         <translation>MCP ud over niveauet for de åbne mellemrum ved siden af</translation>
     </message>
     <message>
-        <source>How far the PIP may move onto a skin crease (0 = off)</source>
-        <translation>Hvor langt PIP må flyttes hen på en hudfold (0 = fra)</translation>
-    </message>
-    <message>
         <source>Thumb: tip to IP along its centre line</source>
         <translation>Tommelfinger: spids til IP langs midterlinjen</translation>
     </message>
@@ -180,44 +172,12 @@
         <translation>Største sandsynlige vinkel mellem to lange nabofingre</translation>
     </message>
     <message>
-        <source>Shortest plausible little/middle length ratio</source>
-        <translation>Mindste sandsynlige længdeforhold lillefinger/langfinger</translation>
-    </message>
-    <message>
-        <source>Longest plausible little/middle length ratio</source>
-        <translation>Største sandsynlige længdeforhold lillefinger/langfinger</translation>
-    </message>
-    <message>
-        <source>Shortest plausible index/middle length ratio</source>
-        <translation>Mindste sandsynlige længdeforhold pegefinger/langfinger</translation>
-    </message>
-    <message>
-        <source>Longest plausible index/middle length ratio</source>
-        <translation>Største sandsynlige længdeforhold pegefinger/langfinger</translation>
-    </message>
-    <message>
-        <source>Shortest plausible ring/middle length ratio</source>
-        <translation>Mindste sandsynlige længdeforhold ringfinger/langfinger</translation>
-    </message>
-    <message>
-        <source>Longest plausible ring/middle length ratio</source>
-        <translation>Største sandsynlige længdeforhold ringfinger/langfinger</translation>
-    </message>
-    <message>
         <source>Narrowest plausible finger, relative to the median width</source>
         <translation>Smalleste sandsynlige finger i forhold til medianbredden</translation>
     </message>
     <message>
         <source>Widest plausible finger, relative to the median width</source>
         <translation>Bredeste sandsynlige finger i forhold til medianbredden</translation>
-    </message>
-    <message>
-        <source>Shortest plausible middle finger</source>
-        <translation>Korteste sandsynlige langfinger</translation>
-    </message>
-    <message>
-        <source>Longest plausible middle finger</source>
-        <translation>Længste sandsynlige langfinger</translation>
     </message>
     <message>
         <source>Nearest plausible fingertip to the palm centre</source>
@@ -234,6 +194,58 @@
     <message>
         <source>Farthest plausible MCP joint from the palm centre</source>
         <translation>Fjerneste sandsynlige MCP-led fra håndfladens midte</translation>
+    </message>
+    <message>
+        <source>The colour change must also exceed this many noise sigmas of the chromaticity</source>
+        <translation>Farveændringen skal også overstige så mange støj-sigma af kromaticiteten</translation>
+    </message>
+    <message>
+        <source>How far a fingertip cap&apos;s apex must rise above the chord of its arc</source>
+        <translation>Hvor langt en fingerspids&apos; top skal rage op over korden af dens bue</translation>
+    </message>
+    <message>
+        <source>How far the outline must turn around a fingertip cap</source>
+        <translation>Hvor meget omridset skal dreje rundt om en fingerspids</translation>
+    </message>
+    <message>
+        <source>Weight of the gap-based MCP against the PIP-based one where the gaps are open</source>
+        <translation>Vægt af det mellemrumsbaserede MCP mod det PIP-baserede, hvor mellemrummene er åbne</translation>
+    </message>
+    <message>
+        <source>Spread of the PIP&apos;s expected place: it moves onto the knuckle&apos;s skin creases within about 3.5 times this (0 = off)</source>
+        <translation>Spredning af PIP-leddets forventede sted: det flyttes ind på knoens hudfolder inden for ca. 3,5 gange dette (0 = fra)</translation>
+    </message>
+    <message>
+        <source>Shortest plausible little/middle tip-to-MCP length ratio</source>
+        <translation>Mindste plausible længdeforhold lillefinger/langfinger, spids til MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible little/middle tip-to-MCP length ratio</source>
+        <translation>Største plausible længdeforhold lillefinger/langfinger, spids til MCP</translation>
+    </message>
+    <message>
+        <source>Shortest plausible index/middle tip-to-MCP length ratio</source>
+        <translation>Mindste plausible længdeforhold pegefinger/langfinger, spids til MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible index/middle tip-to-MCP length ratio</source>
+        <translation>Største plausible længdeforhold pegefinger/langfinger, spids til MCP</translation>
+    </message>
+    <message>
+        <source>Shortest plausible ring/middle tip-to-MCP length ratio</source>
+        <translation>Mindste plausible længdeforhold ringfinger/langfinger, spids til MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible ring/middle tip-to-MCP length ratio</source>
+        <translation>Største plausible længdeforhold ringfinger/langfinger, spids til MCP</translation>
+    </message>
+    <message>
+        <source>Shortest plausible middle finger, tip to MCP</source>
+        <translation>Korteste plausible langfinger, spids til MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible middle finger, tip to MCP</source>
+        <translation>Længste plausible langfinger, spids til MCP</translation>
     </message>
 </context>
 <context>
@@ -281,6 +293,10 @@
     <message>
         <source>sigma</source>
         <translation>sigma</translation>
+    </message>
+    <message>
+        <source>weight</source>
+        <translation>vægt</translation>
     </message>
 </context>
 <context>

@@ -68,10 +68,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>How far a fingertip must rise above the gaps beside it</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>How far from the palm centre a fingertip must lie</source>
         <translation type="unfinished"></translation>
     </message>
@@ -152,10 +148,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>How far the PIP may move onto a skin crease (0 = off)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Thumb: tip to IP along its centre line</source>
         <translation type="unfinished"></translation>
     </message>
@@ -180,43 +172,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Shortest plausible little/middle length ratio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Longest plausible little/middle length ratio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Shortest plausible index/middle length ratio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Longest plausible index/middle length ratio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Shortest plausible ring/middle length ratio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Longest plausible ring/middle length ratio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Narrowest plausible finger, relative to the median width</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Widest plausible finger, relative to the median width</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Shortest plausible middle finger</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Longest plausible middle finger</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -234,6 +194,58 @@
     <message>
         <source>Farthest plausible MCP joint from the palm centre</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The colour change must also exceed this many noise sigmas of the chromaticity</source>
+        <translation>Die Farbänderung muss auch so viele Rausch-Sigmas der Chromatizität übersteigen</translation>
+    </message>
+    <message>
+        <source>How far a fingertip cap&apos;s apex must rise above the chord of its arc</source>
+        <translation>Wie weit der Scheitel einer Fingerkuppe über die Sehne ihres Bogens ragen muss</translation>
+    </message>
+    <message>
+        <source>How far the outline must turn around a fingertip cap</source>
+        <translation>Wie stark sich der Umriss um eine Fingerkuppe drehen muss</translation>
+    </message>
+    <message>
+        <source>Weight of the gap-based MCP against the PIP-based one where the gaps are open</source>
+        <translation>Gewicht des lückenbasierten MCP gegenüber dem PIP-basierten, wo die Lücken offen sind</translation>
+    </message>
+    <message>
+        <source>Spread of the PIP&apos;s expected place: it moves onto the knuckle&apos;s skin creases within about 3.5 times this (0 = off)</source>
+        <translation>Streuung der erwarteten PIP-Lage: es rückt innerhalb von etwa dem 3,5-Fachen auf die Hautfalten des Knöchels (0 = aus)</translation>
+    </message>
+    <message>
+        <source>Shortest plausible little/middle tip-to-MCP length ratio</source>
+        <translation>Kleinstes plausibles Längenverhältnis Klein-/Mittelfinger, Spitze bis MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible little/middle tip-to-MCP length ratio</source>
+        <translation>Größtes plausibles Längenverhältnis Klein-/Mittelfinger, Spitze bis MCP</translation>
+    </message>
+    <message>
+        <source>Shortest plausible index/middle tip-to-MCP length ratio</source>
+        <translation>Kleinstes plausibles Längenverhältnis Zeige-/Mittelfinger, Spitze bis MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible index/middle tip-to-MCP length ratio</source>
+        <translation>Größtes plausibles Längenverhältnis Zeige-/Mittelfinger, Spitze bis MCP</translation>
+    </message>
+    <message>
+        <source>Shortest plausible ring/middle tip-to-MCP length ratio</source>
+        <translation>Kleinstes plausibles Längenverhältnis Ring-/Mittelfinger, Spitze bis MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible ring/middle tip-to-MCP length ratio</source>
+        <translation>Größtes plausibles Längenverhältnis Ring-/Mittelfinger, Spitze bis MCP</translation>
+    </message>
+    <message>
+        <source>Shortest plausible middle finger, tip to MCP</source>
+        <translation>Kürzester plausibler Mittelfinger, Spitze bis MCP</translation>
+    </message>
+    <message>
+        <source>Longest plausible middle finger, tip to MCP</source>
+        <translation>Längster plausibler Mittelfinger, Spitze bis MCP</translation>
     </message>
 </context>
 <context>
@@ -281,6 +293,10 @@
     <message>
         <source>sigma</source>
         <translation>Sigma</translation>
+    </message>
+    <message>
+        <source>weight</source>
+        <translation>Gewicht</translation>
     </message>
 </context>
 <context>
