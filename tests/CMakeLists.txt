@@ -18,4 +18,9 @@ endfunction()
 
 if(FJ_BUILD_TESTS)
   add_subdirectory(core)
+  add_subdirectory(cli)
+endif()
+add_subdirectory(eval)  # its drawn-hand fixtures serve the benchmarks too
+if(FJ_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()

@@ -18,14 +18,19 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
   namespace fs = std::filesystem;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+  std::string name = ".";
+  name.append(path.filename().string()).append(".tmp").append(std::to_string(rd()));
+  const fs::path tmp = dir / name;
   auto fail = [&](const std::string& what) {
     const std::string reason = what + ": " + std::strerror(errno);
     ::unlink(tmp.c_str());
     throw Error(ErrorCode::WriteFailed, path.string(), reason);
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error(ErrorCode::WriteFailed, path.string(), std::string("cannot create a file in ") + dir.string() + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw Error(
+        ErrorCode::WriteFailed, path.string(),
+        std::string("cannot create a file in ") + dir.string() + ": " + std::strerror(errno));
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "detector/errors.h"
 #include "detector/image_io.h"
 #include "detector/joints.h"
@@ -48,7 +50,9 @@ Keypoint scaled(const Keypoint& k, int scale) {
 
 }  // namespace
 
-Detector::Detector(const DetectorOptions& options) { setOptions(options); }
+Detector::Detector(const DetectorOptions& options) {
+  setOptions(options);
+}
 
 void Detector::setOptions(const DetectorOptions& options) {
   options.check();
@@ -90,8 +94,9 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
   res.image_size = frame.size();
   if (hasBackground() && background_.size() != frame.size())
     return fail(Status::Error, Reason::BackgroundSizeMismatch,
-                "background is " + std::to_string(background_.cols) + "x" + std::to_string(background_.rows) +
-                    " px but the image is " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " px");
+                "background is " + std::to_string(background_.cols) + "x" +
+                    std::to_string(background_.rows) + " px but the image is " +
+                    std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + " px");
   const int scale = processingScale(frame.cols, options_.segmentation);
   res.processing_scale = scale;
   DetectionTrace local;
@@ -104,9 +109,10 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
     }
     t.table.image = background_small_;
     t.table.estimated = false;
-    t.table.noise_sigma = background_noise_ > 0.0
-                              ? background_noise_
-                              : noiseAgainst(t.small, background_small_, options_.segmentation.border_fraction);
+    t.table.noise_sigma =
+        background_noise_ > 0.0
+            ? background_noise_
+            : noiseAgainst(t.small, background_small_, options_.segmentation.border_fraction);
   } else {
     t.table = estimateTableFromBorder(t.small, options_.segmentation.border_fraction);
   }
@@ -137,7 +143,8 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
     res.contour.reserve(seg.contour.size() / step + 1);
     for (std::size_t i = 0; i < seg.contour.size(); i += step) {
       const cv::Point2f p = toImagePx(cv::Point2f(seg.contour[i]), scale);
-      res.contour.emplace_back(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+      res.contour.emplace_back(static_cast<int>(std::lround(p.x)),
+                               static_cast<int>(std::lround(p.y)));
     }
   }
   if (!hf.valid) return finish(Status::Rejected, {hf.reason.value_or(Reason::WristNotFound)});
@@ -155,7 +162,13 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
 
   // Stage 3: tips and gaps.
   const auto t3 = Clock::now();
-  t.tips_gaps = findTipsAndGaps(t.small, seg, hf, options_.tips_gaps, options_.hand_frame);
+  {
+    cv::Mat g8;
+    cv::cvtColor(t.small, g8, cv::COLOR_BGR2GRAY);
+    g8.convertTo(t.grey, CV_32F);
+    cv::GaussianBlur(t.grey, t.grey, cv::Size(0, 0), 0.8);
+  }
+  t.tips_gaps = findTipsAndGaps(t.grey, seg, hf, options_.tips_gaps, options_.hand_frame);
   res.timing.tips_gaps_ms = msSince(t3);
   const TipsGaps& tg = t.tips_gaps;
   for (const auto& c : tg.candidates) res.tip_candidates.push_back(toImagePx(c, scale));
@@ -168,7 +181,7 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
 
   // Stage 4: joints.
   const auto t4 = Clock::now();
-  const JointsResult joints = placeJoints(tg, hf, options_.joints);
+  const JointsResult joints = placeJoints(tg, hf, t.grey, options_.joints);
   res.timing.joints_ms = msSince(t4);
   res.finger_width_px = joints.finger_width * static_cast<float>(scale);
   for (int f = 0; f < kFingerCount; ++f) {
@@ -194,21 +207,28 @@ DetectionResult Detector::detect(const cv::Mat& input, DetectionTrace* trace) {
     res.verified = true;
     res.timing.verification_ms = msSince(t5);
   }
-  return finish(reasons.empty() ? Status::Detected : Status::Rejected, std::move(reasons));
+  const Status status = reasons.empty() ? Status::Detected : Status::Rejected;
+  return finish(status, std::move(reasons));
 }
 
 const Keypoint& FingerResult::joint(JointKind k) const {
   switch (k) {
-    case JointKind::Tip: return tip;
-    case JointKind::Dip: return dip;
-    case JointKind::Pip: return pip;
-    case JointKind::Mcp: return mcp;
+    case JointKind::Tip:
+      return tip;
+    case JointKind::Dip:
+      return dip;
+    case JointKind::Pip:
+      return pip;
+    case JointKind::Mcp:
+      return mcp;
   }
   return tip;
 }
 
 bool DetectionResult::hasJoints() const {
-  return std::all_of(fingers.begin(), fingers.end(), [](const FingerResult& f) { return f.tip.valid && f.pip.valid && f.mcp.valid; });
+  return std::all_of(fingers.begin(), fingers.end(), [](const FingerResult& f) {
+    return f.tip.valid && f.pip.valid && f.mcp.valid;
+  });
 }
 
 bool DetectionResult::hasReason(Reason r) const {
