@@ -18,6 +18,8 @@ endfunction()
 
 if(FJ_BUILD_TESTS)
   add_subdirectory(core)
+  add_subdirectory(geometry)
+  add_subdirectory(synth)
   add_subdirectory(cli)
 endif()
 add_subdirectory(eval)  # its drawn-hand fixtures serve the benchmarks too
