@@ -58,5 +58,35 @@ struct SynthArgs {
   std::filesystem::path out = "synth";
 };
 int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err);
+// `detect-stereo`: detects the hand in stereo pairs, triangulates the joints and computes the scan
+// targets; writes the stereo JSON (docs/stereo.md). With `truth` (a synthetic truth.json) the
+// calibration, backgrounds and pairs default to those of the truth file and the 3D accuracy is
+// printed. Exit code 1 when some pairs could not be processed.
+struct DetectStereoArgs {
+  std::optional<std::filesystem::path> calibration;
+  std::optional<std::filesystem::path> background_left, background_right;
+  std::optional<std::filesystem::path> options_file;
+  std::optional<std::filesystem::path> truth;
+  std::vector<std::string> images;  // LEFT RIGHT [LEFT RIGHT ...]
+  bool no_verify = false;
+  bool no_rectify = false;
+  bool no_refine = false;
+  bool verbose = false;  // print every joint of every pair (default: only for a single pair)
+  std::filesystem::path json_out;
+};
+int runDetectStereo(const DetectStereoArgs& args, std::ostream& out, std::ostream& err);
+
+// `calibrate`: intrinsic and stereo calibration from board image pairs; writes the calibration
+// YAML (and ROS camera_info files with `ros_dir`) and prints the per-pair report.
+struct CalibrateArgs {
+  std::filesystem::path pairs_dir;
+  std::string board;  // chessboard:9x6:25mm or charuco:10x7:25mm:18mm[:DICT_4X4_50]
+  std::filesystem::path out;
+  std::optional<std::filesystem::path> ros_dir;
+  std::optional<std::string> table_pair;             // name of the pair whose board lies flat
+  std::optional<std::filesystem::path> robot;        // table_to_robot 4x4 file
+  std::optional<std::filesystem::path> report_json;  // the per-pair report as JSON
+};
+int runCalibrate(const CalibrateArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace fj::cli

@@ -69,11 +69,71 @@ int main(int argc, char** argv) {
   s->add_flag("--charuco", synth.charuco, "Stereo: also ChArUco board pairs");
   s->add_option("--out", synth_out, "Output folder (default ./synth)");
 
+  fj::cli::CalibrateArgs calibrate;
+  std::string cal_ros, cal_table, cal_robot, cal_report;
+  auto* cal = app.add_subcommand(
+      "calibrate", "Calibrate the stereo camera from image pairs of a chessboard or ChArUco board");
+  cal->add_option("--pairs", calibrate.pairs_dir,
+                  "Folder of board pairs: left/NAME + right/NAME, or left_NAME + right_NAME files")
+      ->required();
+  cal->add_option("--board", calibrate.board,
+                  "chessboard:COLSxROWS:SQUAREmm (inner corners) or "
+                  "charuco:COLSxROWS:SQUAREmm:MARKERmm[:DICT] (squares)")
+      ->required();
+  cal->add_option("--out", calibrate.out, "Output calibration YAML")->required();
+  cal->add_option("--ros", cal_ros,
+                  "Also write ROS camera_info files left.yaml and right.yaml here");
+  cal->add_option("--table-pair", cal_table,
+                  "The pair whose board lies flat on the table (default: a pair named *table*)");
+  cal->add_option("--robot", cal_robot,
+                  "table_to_robot 4x4 transform file (hand-eye calibration; default identity)");
+  cal->add_option("--report", cal_report, "Write the per-pair report as JSON");
+
+  fj::cli::DetectStereoArgs stereo;
+  std::string st_calibration, st_bg_left, st_bg_right, st_options, st_truth;
+  auto* ds = app.add_subcommand(
+      "detect-stereo",
+      "Detect the joints in stereo pairs, triangulate them and compute the robot's scan targets");
+  ds->add_option("images", stereo.images,
+                 "LEFT RIGHT [LEFT RIGHT ...] raw camera images (default: the pairs of --truth)");
+  ds->add_option("--calibration", st_calibration,
+                 "Stereo calibration YAML (fingerjoint-cli calibrate; default: that of --truth)");
+  ds->add_option("--background-left", st_bg_left, "Empty-table frame of the left camera");
+  ds->add_option("--background-right", st_bg_right, "Empty-table frame of the right camera");
+  ds->add_option("--options", st_options, "Detector options (YAML)");
+  ds->add_option("--truth", st_truth,
+                 "truth.json of a synthetic stereo set (fingerjoint-cli synth --stereo): "
+                 "print the 3D accuracy");
+  ds->add_flag("--no-verify", stereo.no_verify, "Switch the detector's verification off");
+  ds->add_flag("--no-rectify", stereo.no_rectify, "Detect in the raw images instead of rectified");
+  ds->add_flag("--no-refine", stereo.no_refine,
+               "Triangulate the detections as they are (no centre-line refinement)");
+  ds->add_flag("--verbose", stereo.verbose, "Print the joints of every pair");
+  ds->add_option("--json", stereo.json_out, "Output JSON file")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& err) {
     const int code = app.exit(err);
     return code == 0 ? 0 : 2;  // --help and --version succeed; bad arguments are exit code 2
+  }
+  if (cal->parsed()) {
+    if (!cal_ros.empty()) calibrate.ros_dir = cal_ros;
+    if (!cal_table.empty()) calibrate.table_pair = cal_table;
+    if (!cal_robot.empty()) calibrate.robot = cal_robot;
+    if (!cal_report.empty()) calibrate.report_json = cal_report;
+    return fj::cli::runCalibrate(calibrate, std::cout, std::cerr);
+  }
+  if (ds->parsed()) {
+    auto opt = [](const std::string& v) {
+      return v.empty() ? std::nullopt : std::optional<std::filesystem::path>(v);
+    };
+    stereo.calibration = opt(st_calibration);
+    stereo.background_left = opt(st_bg_left);
+    stereo.background_right = opt(st_bg_right);
+    stereo.options_file = opt(st_options);
+    stereo.truth = opt(st_truth);
+    return fj::cli::runDetectStereo(stereo, std::cout, std::cerr);
   }
   if (s->parsed()) {
     if (!synth_out.empty()) synth.out = synth_out;

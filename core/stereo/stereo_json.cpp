@@ -10,8 +10,10 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+// Rounds to a decimal unit (0.1, 0.01, ...) so that the shortest decimal form is printed.
 double round_to(double v, double unit) {
-  return std::round(v / unit) * unit;
+  const double inv = std::round(1.0 / unit);
+  return std::round(v * inv) / inv;
 }
 json vec(const Eigen::Vector2d& v, double unit = 0.01) {
   return json::array({round_to(v.x(), unit), round_to(v.y(), unit)});
