@@ -1,6 +1,7 @@
 # The command implementations are a library so that tests can call them; main.cpp only parses.
 add_library(fj_cli_commands
   calibrate_command.cpp
+  compare_labels_command.cpp
   detect_command.cpp
   detect_stereo_command.cpp
   eval_command.cpp
