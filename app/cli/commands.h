@@ -59,9 +59,9 @@ struct SynthArgs {
 };
 int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err);
 // `detect-stereo`: detects the hand in stereo pairs, triangulates the joints and computes the scan
-// targets; writes the stereo JSON (docs/stereo.md). With `truth` (a synthetic truth.json) the
-// calibration, backgrounds and pairs default to those of the truth file and the 3D accuracy is
-// printed. Exit code 1 when some pairs could not be processed.
+// targets; writes the stereo JSON (README, "Stereo and the robot interface"). With `truth` (a
+// synthetic truth.json) the calibration, backgrounds and pairs default to those of the truth file
+// and the 3D accuracy is printed. Exit code 1 when some pairs could not be processed.
 struct DetectStereoArgs {
   std::optional<std::filesystem::path> calibration;
   std::optional<std::filesystem::path> background_left, background_right;

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -17,6 +18,51 @@
 
 namespace fj::core {
 namespace {
+
+// Drops corners that disagree with their grid neighbours: OpenCV's ChArUco interpolation puts the
+// odd corner several px off on tilted boards (measured on rendered boards). Each corner is
+// predicted from the corners around it (up to two squares away) through a homography fitted with
+// least median of squares, which ignores a misplaced neighbour; over so small a part of the image
+// lens distortion moves the corners by a few tenths of a px from any homography. A corner further
+// than max(1 px, 4 % of the local spacing) from its prediction is dropped; corners with fewer than
+// five neighbours are kept as they are.
+void dropGridOutliers(std::vector<cv::Point2f>& corners, std::vector<int>& ids, cv::Size grid) {
+  std::map<int, std::size_t> at;
+  for (std::size_t i = 0; i < ids.size(); ++i) at[ids[i]] = i;
+  std::vector<bool> drop(corners.size(), false);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const int r = ids[i] / grid.width, c = ids[i] % grid.width;
+    std::vector<cv::Point2f> board, image;
+    for (int dr = -2; dr <= 2; ++dr)
+      for (int dc = -2; dc <= 2; ++dc) {
+        if ((dr == 0 && dc == 0) || r + dr < 0 || c + dc < 0 || r + dr >= grid.height ||
+            c + dc >= grid.width)
+          continue;
+        const auto it = at.find((r + dr) * grid.width + (c + dc));
+        if (it == at.end()) continue;
+        board.emplace_back(static_cast<float>(dc), static_cast<float>(dr));
+        image.push_back(corners[it->second]);
+      }
+    if (board.size() < 5) continue;
+    const cv::Mat H = cv::findHomography(board, image, cv::LMEDS);
+    if (H.empty()) continue;
+    std::vector<cv::Point2f> predicted;
+    cv::perspectiveTransform(std::vector<cv::Point2f>{{0.f, 0.f}, {1.f, 0.f}, {0.f, 1.f}},
+                             predicted, H);
+    const double spacing =
+        0.5 * (cv::norm(predicted[1] - predicted[0]) + cv::norm(predicted[2] - predicted[0]));
+    drop[i] = cv::norm(corners[i] - predicted[0]) > std::max(1.0, 0.04 * spacing);
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    if (drop[i]) continue;
+    corners[kept] = corners[i];
+    ids[kept] = ids[i];
+    ++kept;
+  }
+  corners.resize(kept);
+  ids.resize(kept);
+}
 
 [[noreturn]] void bad(const std::string& why) {
   throw Error(ErrorCode::InvalidOptions, "board", why);
@@ -230,12 +276,14 @@ BoardDetection detectBoard(const cv::Mat& image, const BoardSpec& spec, int min_
   if (spec.type == BoardType::Chessboard) {
     const cv::Size grid = spec.innerCorners();
     std::vector<cv::Point2f> corners;
-    // The classic detector with cornerSubPix first (tens of ms on a clean view), the slower
-    // sector-based detector (about a second at 1024 px, more robust to blur and glare) when it
-    // fails.
-    bool found = cv::findChessboardCorners(
-        grey, grid, corners,
-        cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK);
+    // The classic detector with cornerSubPix first (tens of ms on a clean view); when it fails on
+    // an image that does look like a chessboard (cv::checkChessboard, a quick test for its quads),
+    // the slower sector-based detector (about a second at 1024 px, more robust to blur and glare).
+    // Images without a board are refused in a few ms.
+    const bool looks_like_board = cv::checkChessboard(grey, grid);
+    bool found = looks_like_board && cv::findChessboardCorners(grey, grid, corners,
+                                                               cv::CALIB_CB_ADAPTIVE_THRESH |
+                                                                   cv::CALIB_CB_NORMALIZE_IMAGE);
     if (found) {
       // The search window: a third of the smallest corner spacing, within 3..11 px.
       double spacing = 1e9;
@@ -248,7 +296,7 @@ BoardDetection detectBoard(const cv::Mat& image, const BoardSpec& spec, int min_
       cv::cornerSubPix(
           grey, corners, {win, win}, {-1, -1},
           cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 100, 1e-4));
-    } else {
+    } else if (looks_like_board) {
       corners.clear();
       try {
         found = cv::findChessboardCornersSB(grey, grid, corners, cv::CALIB_CB_ACCURACY);
@@ -295,6 +343,27 @@ BoardDetection detectBoard(const cv::Mat& image, const BoardSpec& spec, int min_
   cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, grey, board, corners, ids);
   if (static_cast<int>(ids.size()) < std::max(4, min_charuco_corners)) {
     out.failure = ids.empty() ? "board_not_found" : "too_few_corners";
+    return out;
+  }
+  // OpenCV 4.6 leaves the interpolated corners about half a pixel up and left of the saddle
+  // points (measured on rendered boards); a cornerSubPix pass on the chessboard corners themselves,
+  // with a window well inside one square, removes that.
+  {
+    double spacing = 1e9;
+    for (std::size_t a = 0; a < ids.size(); ++a)
+      for (std::size_t b = a + 1; b < ids.size(); ++b)
+        if (ids[b] == ids[a] + 1 &&
+            ids[a] % spec.innerCorners().width != spec.innerCorners().width - 1)
+          spacing = std::min(spacing, cv::norm(corners[a] - corners[b]));
+    // Half the window: the white gap between a corner's squares and the markers beside it.
+    const double gap = spacing < 1e8 ? 0.5 * spacing * (1.0 - spec.marker_mm / spec.square_mm) : 4;
+    const int win = std::clamp(static_cast<int>(std::lround(gap)), 2, 11);
+    cv::cornerSubPix(grey, corners, {win, win}, {-1, -1},
+                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 100, 1e-4));
+  }
+  dropGridOutliers(corners, ids, spec.innerCorners());
+  if (static_cast<int>(ids.size()) < std::max(4, min_charuco_corners)) {
+    out.failure = "too_few_corners";
     return out;
   }
   out.found = true;

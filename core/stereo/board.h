@@ -54,9 +54,10 @@ struct BoardDetection {
   std::vector<cv::Point3f> object_points;  // board mm of those ids
 };
 
-// Finds the board in an 8-bit grey or BGR image. Chessboard: OpenCV's sector-based detector
-// (findChessboardCornersSB, accurate to a few hundredths of a px on sharp images), falling back to
-// the classic detector with cornerSubPix. The order is made canonical: rows run so that the
+// Finds the board in an 8-bit grey or BGR image. Chessboard: OpenCV's classic detector with
+// cornerSubPix (a few hundredths of a px on sharp images), falling back to the sector-based
+// detector (findChessboardCornersSB) on images that pass cv::checkChessboard but defeat the
+// classic one. The order is made canonical: rows run so that the
 // board's x and y axes appear clockwise in the image (as seen from the printed side), and corner 0
 // is the corner whose outer corner square is black (when the two candidates differ in colour,
 // which they do when the numbers of squares per row and column differ in parity); otherwise the

@@ -259,10 +259,16 @@ CalibrationReport run(const std::vector<std::string>& names, const std::vector<f
     std::string summary;
     for (const auto& [code, count] : why)
       summary += (summary.empty() ? "" : ", ") + std::to_string(count) + " " + code;
+    std::size_t both = 0;
+    for (std::size_t i = 0; i < n; ++i) both += dl[i].found && dr[i].found ? 1 : 0;
+    // Each camera's intrinsics need at least 3 views of the board, whatever min_pairs says.
+    const std::string usable = index.size() < both && !fl.K.empty() && !fr.K.empty()
+                                   ? ", " + std::to_string(index.size()) + " of them usable"
+                                   : "";
     throw Error(ErrorCode::InvalidCalibration, subject,
-                "only " + std::to_string(index.size()) + " of " + std::to_string(n) +
-                    " pairs show the board (" + options.board.toString() +
-                    ") in both images; at least " + std::to_string(options.min_pairs) +
+                "only " + std::to_string(both) + " of " + std::to_string(n) +
+                    " pairs show the board (" + options.board.toString() + ") in both images" +
+                    usable + "; at least " + std::to_string(std::max(options.min_pairs, 3)) +
                     " are needed" + (summary.empty() ? "" : " (rejected: " + summary + ")"));
   }
 

@@ -234,8 +234,8 @@ StereoResult StereoDetector::triangulateDetections(DetectionResult left, Detecti
     j.kind = id.kind;
     const Keypoint& kl = r.left.fingers[idx(id.finger)].joint(id.kind);
     const Keypoint& kr = r.right.fingers[idx(id.finger)].joint(id.kind);
-    j.valid_left = r.left.hasJoints() && kl.valid;
-    j.valid_right = r.right.hasJoints() && kr.valid;
+    j.valid_left = kl.valid;
+    j.valid_right = kr.valid;
     if (j.valid_left) j.left_px = toEigen(kl.pos);
     if (j.valid_right) j.right_px = toEigen(kr.pos);
     if (!j.valid_left) j.issues.push_back(JointIssue::NotInLeft);

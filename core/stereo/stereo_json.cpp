@@ -177,31 +177,34 @@ std::string robotHelloMessage() {
   j["type"] = "hello";
   j["protocol"] = "fingerjoint-targets";
   j["version"] = kRobotProtocolVersion;
-  j["frame"] = "robot_base";
+  j["frame_id"] = "robot_base";
   j["units"] = "mm";
   return j.dump();
 }
 
 std::string robotTargetsMessage(const StereoResult& r, const Eigen::Matrix4d& table_to_robot,
                                 std::uint64_t sequence, std::int64_t unix_ms,
-                                const TargetOptions& options) {
+                                std::int64_t source_frame, const TargetOptions& options) {
   json j;
   j["type"] = "targets";
   j["version"] = kRobotProtocolVersion;
   j["sequence"] = sequence;
   j["timestamp"] = isoTimestamp(unix_ms);
   j["timestamp_ms"] = unix_ms;
-  j["frame"] = "robot_base";
+  j["source_frame"] = source_frame;
+  j["frame_id"] = "robot_base";
+  j["probe_frame_id"] = "probe";
   j["units"] = "mm";
   j["hand"] = handName(r.hand);
   j["probe"] = {{"length_mm", options.probe_length_mm}, {"width_mm", options.probe_width_mm}};
+  j["usable_count"] = r.usableTargetCount();
   json targets = json::array();
   for (const ScanTarget& t : r.targets) {
-    if (!t.usable) continue;
     json e;
     e["name"] = t.name();
     e["finger"] = std::string(toString(t.finger));
     e["joint"] = jointKindName(t.finger, t.kind);
+    e["usable"] = t.usable;
     e["position"] = vec(point(table_to_robot, t.contact_table_mm));
     e["joint_position"] = vec(point(table_to_robot, t.joint_table_mm));
     e["direction"] = vec(direction(table_to_robot, t.direction_table), 1e-5);

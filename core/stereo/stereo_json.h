@@ -1,5 +1,5 @@
 // JSON forms of the stereo results: the document `fingerjoint-cli detect-stereo` writes (schema in
-// docs/stereo.md) and the messages published to the robot controller (JSON lines).
+// the README) and the messages published to the robot controller (JSON lines).
 #pragma once
 
 #include <cstdint>
@@ -39,18 +39,21 @@ nlohmann::ordered_json stereoDocument(const nlohmann::ordered_json& pairs,
                                       const std::string& calibration_file,
                                       const StereoCalibration& calibration);
 
-// The robot protocol (docs/stereo.md): one JSON object per line, UTF-8, '\n'-terminated.
-// The greeting sent on connection:
-//   {"type":"hello","protocol":"fingerjoint-targets","version":1,"frame":"robot_base","units":"mm"}
+// The robot protocol (README, "Stereo and the robot interface"): one JSON object per line, UTF-8,
+// '\n'-terminated. The greeting sent on connection:
+//   {"type":"hello","protocol":"fingerjoint-targets","version":1,"frame_id":"robot_base",
+//    "units":"mm"}
 std::string robotHelloMessage();
 // One message per stable joint set: {"type":"targets","version":1,"sequence":N,
-// "timestamp":"<ISO 8601 UTC, ms>","timestamp_ms":<Unix ms>,"frame":"robot_base","units":"mm",
-// "hand":"left|right","probe":{"length_mm","width_mm"},"targets":[...usable targets: name,
-// finger, joint, position (contact point), joint_position, direction, axis, normal,
-// probe_pose (4x4 row-major)]}. Without the trailing newline.
+// "timestamp":"<ISO 8601 UTC, ms>","timestamp_ms":<Unix ms>,"source_frame":<index of the frame
+// pair, -1 when unknown>,"frame_id":"robot_base","probe_frame_id":"probe","units":"mm",
+// "hand":"left|right|null","probe":{"length_mm","width_mm"},"usable_count":n,"targets":[all 14
+// targets: name, finger, joint, usable, position (contact point, robot mm), joint_position,
+// direction, axis, normal (unit, robot frame), probe_pose (probe to robot_base, 4x4 row-major,
+// mm)]}. The robot must skip targets whose "usable" is false. Without the trailing newline.
 std::string robotTargetsMessage(const StereoResult& result, const Eigen::Matrix4d& table_to_robot,
                                 std::uint64_t sequence, std::int64_t unix_ms,
-                                const TargetOptions& options = {});
+                                std::int64_t source_frame = -1, const TargetOptions& options = {});
 
 // The targets export file: {"format": "fingerjoint_scan_targets", "version": 1, "created": ISO
 // time, "hand", "frame": "robot_base", "table_to_robot", "probe", "targets": [targetToJson...]}.
