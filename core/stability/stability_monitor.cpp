@@ -65,6 +65,7 @@ void StabilityMonitor::reset() {
   state_ = GuidanceState::NoHand;
   reference_ = {};
   sum_.clear();
+  counts_.clear();
   frames_ = 0;
   start_s_ = 0.0;
 }
@@ -76,6 +77,7 @@ StabilityUpdate StabilityMonitor::interrupt(GuidanceState state, std::vector<Rea
   u.reasons = std::move(reasons);
   reference_ = {};
   sum_.clear();
+  counts_.clear();
   frames_ = 0;
   state_ = state;
   return u;
@@ -109,26 +111,47 @@ StabilityUpdate StabilityMonitor::update(const DetectionResult& r, double t_s,
   if (current.points.empty()) return finish(interrupt(GuidanceState::Moving, {}));
   const double tolerance = current.three_d ? options_.tolerance_mm : options_.tolerance_px;
 
+  const auto measured = [](const cv::Point3f& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  };
+  std::size_t in_current = 0;
+  for (const auto& p : current.points) in_current += measured(p) ? 1 : 0;
+  if (in_current == 0) return finish(interrupt(GuidanceState::Moving, {}));
+
   StabilityUpdate u;
+  u.motion = std::numeric_limits<double>::infinity();
   if (reference_.points.size() == current.points.size() && reference_.three_d == current.three_d) {
-    for (std::size_t i = 0; i < current.points.size(); ++i)
-      u.motion = std::max(u.motion,
-                          static_cast<double>(cv::norm(current.points[i] - reference_.points[i])));
-  } else {
-    u.motion = std::numeric_limits<double>::infinity();
+    std::size_t common = 0;
+    double motion = 0.0;
+    for (std::size_t i = 0; i < current.points.size(); ++i) {
+      if (!measured(current.points[i]) || !measured(reference_.points[i])) continue;
+      ++common;
+      motion =
+          std::max(motion, static_cast<double>(cv::norm(current.points[i] - reference_.points[i])));
+    }
+    if (common > 0 && 2 * common >= in_current) u.motion = motion;
   }
+  auto accumulate = [&] {
+    for (std::size_t i = 0; i < current.points.size(); ++i)
+      if (measured(current.points[i])) {
+        sum_[i] += current.points[i];
+        ++counts_[i];
+      }
+  };
   if (u.motion > tolerance) {
     // Moved (or the first still frame): this frame starts a new hold.
     const bool was_holding = frames_ > 0;
     u.lost_stable = state_ == GuidanceState::Stable;
     reference_ = current;
-    sum_ = current.points;
+    sum_.assign(current.points.size(), cv::Point3f(0.f, 0.f, 0.f));
+    counts_.assign(current.points.size(), 0);
+    accumulate();
     frames_ = 1;
     start_s_ = t_s;
     state_ = was_holding || u.lost_stable ? GuidanceState::Moving : GuidanceState::HoldingStill;
     if (!std::isfinite(u.motion)) u.motion = 0.0;
   } else {
-    for (std::size_t i = 0; i < current.points.size(); ++i) sum_[i] += current.points[i];
+    accumulate();
     ++frames_;
     state_ = state_ == GuidanceState::Stable ? GuidanceState::Stable : GuidanceState::HoldingStill;
   }
@@ -141,8 +164,12 @@ StabilityUpdate StabilityMonitor::update(const DetectionResult& r, double t_s,
     state_ = GuidanceState::Stable;
     u.became_stable = true;
     u.stable_joints.three_d = current.three_d;
-    for (const auto& p : sum_)
-      u.stable_joints.points.push_back(p * (1.f / static_cast<float>(frames_)));
+    for (std::size_t i = 0; i < sum_.size(); ++i)
+      u.stable_joints.points.push_back(counts_[i] > 0
+                                           ? sum_[i] * (1.f / static_cast<float>(counts_[i]))
+                                           : cv::Point3f(std::numeric_limits<float>::quiet_NaN(),
+                                                         std::numeric_limits<float>::quiet_NaN(),
+                                                         std::numeric_limits<float>::quiet_NaN()));
   }
   u.state = state_;
   return finish(u);

@@ -38,7 +38,10 @@ struct StabilityOptions {
 };
 
 // The joints compared between frames: tip, PIP and MCP of each finger (and DIP where present), in
-// image px (z = 0) or in mm (3D).
+// image px (z = 0) or in mm (3D). A 3D set has a fixed slot per joint and NaN in the slots of
+// joints not measured in that frame (which joints a stereo pair measures varies from frame to
+// frame with a still hand): two sets are compared on the joints both measured, and they must
+// share at least half of the current set's joints, else the hand counts as moved.
 struct JointSet {
   std::vector<cv::Point3f> points;
   bool three_d = false;
@@ -57,7 +60,8 @@ struct StabilityUpdate {
   bool entered = false;        // a hand appeared in this frame after frames without one
   bool became_stable = false;  // this frame completed the hold
   bool lost_stable = false;    // this frame ended a stable period (moved, left, rejected)
-  JointSet stable_joints;      // the averaged joint set, set when became_stable
+  JointSet stable_joints;      // the averaged joint set, set when became_stable (each slot over
+                               // the frames that measured it; NaN if none did)
 };
 
 class StabilityMonitor {
@@ -81,7 +85,8 @@ class StabilityMonitor {
   GuidanceState state_ = GuidanceState::NoHand;
   bool had_hand_ = false;
   JointSet reference_;            // the first joint set of the current hold
-  std::vector<cv::Point3f> sum_;  // running sum of the joint sets held
+  std::vector<cv::Point3f> sum_;  // running sum of the joint sets held, per slot
+  std::vector<int> counts_;       // how many frames measured each slot
   int frames_ = 0;
   double start_s_ = 0.0;
 };

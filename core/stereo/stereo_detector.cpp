@@ -325,11 +325,11 @@ void StereoDetector::computeTargets(StereoResult& r) const {
 }
 
 void StereoDetector::applyStableJoints(StereoResult& result, const JointSet& stable) const {
-  if (static_cast<int>(stable.points.size()) != result.usableJointCount()) return;
-  std::size_t k = 0;
-  for (StereoJoint& j : result.joints) {
-    if (!j.usable) continue;
-    const cv::Point3f& p = stable.points[k++];
+  if (stable.points.size() != result.joints.size()) return;
+  for (std::size_t k = 0; k < result.joints.size(); ++k) {
+    StereoJoint& j = result.joints[k];
+    const cv::Point3f& p = stable.points[k];
+    if (!j.usable || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
     j.table_mm = Eigen::Vector3d(p.x, p.y, p.z);
     j.camera_mm = calibration_.left.toCamera(j.table_mm);
     j.robot_mm = transformPoint(calibration_.table_to_robot, j.table_mm);

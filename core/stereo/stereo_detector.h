@@ -86,8 +86,9 @@ class StereoDetector {
                                      const cv::Mat& right_image = {}) const;
 
   // Replaces the usable joints' table positions by `stable` (a JointSet as jointSet() gives, e.g.
-  // StabilityUpdate::stable_joints averaged over the hold) and recomputes the camera and robot
-  // positions and the targets. Does nothing when the sizes differ.
+  // StabilityUpdate::stable_joints averaged over the hold; NaN slots keep the frame's position)
+  // and recomputes the camera and robot positions and the targets. Does nothing when the sizes
+  // differ.
   void applyStableJoints(StereoResult& result, const JointSet& stable) const;
 
   // The cameras the detections are made in (rectified or raw).

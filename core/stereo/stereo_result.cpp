@@ -1,5 +1,7 @@
 #include "stereo/stereo_result.h"
 
+#include <limits>
+
 namespace fj::core {
 
 std::string_view toString(StereoStatus s) {
@@ -103,11 +105,13 @@ const DetectionResult& StereoResult::guidanceResult() const {
 JointSet StereoResult::jointSet() const {
   JointSet js;
   js.three_d = true;
-  if (status != StereoStatus::Triangulated) return js;
+  if (status != StereoStatus::Triangulated || usableJointCount() == 0) return js;
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   for (const StereoJoint& j : joints)
-    if (j.usable)
-      js.points.emplace_back(static_cast<float>(j.table_mm.x()), static_cast<float>(j.table_mm.y()),
-                             static_cast<float>(j.table_mm.z()));
+    js.points.push_back(j.usable ? cv::Point3f(static_cast<float>(j.table_mm.x()),
+                                               static_cast<float>(j.table_mm.y()),
+                                               static_cast<float>(j.table_mm.z()))
+                                 : cv::Point3f(kNaN, kNaN, kNaN));
   return js;
 }
 

@@ -124,10 +124,10 @@ struct StereoResult {
   // For StabilityMonitor::update(guidanceResult(), t, &jointSet()): the detection that stands for
   // the pair (the left one, or the right one when only that was accepted) ...
   const DetectionResult& guidanceResult() const;
-  // ... and the usable joints' table positions (mm, three_d), in stereoJointIds() order. Empty
-  // unless status is Triangulated: a detection valid in only one image counts as movement. A change
-  // in which joints are usable restarts the hold (the set's size changes, or other joints are
-  // compared, which lie further apart than any tolerance).
+  // ... and the joints' table positions (mm, three_d), one slot per joint in stereoJointIds()
+  // order, NaN for joints that are not usable (the monitor compares the joints two frames share).
+  // Empty unless status is Triangulated with a usable joint: a detection valid in only one image
+  // counts as movement.
   JointSet jointSet() const;
 };
 

@@ -96,7 +96,39 @@ TEST(StereoDetector, DoesNotTriangulateUnmatchedDetections) {
   EXPECT_EQ(s.joint(Finger::Little, JointKind::Tip)->issues,
             std::vector<JointIssue>{JointIssue::NotInLeft});
   EXPECT_EQ(s.usableJointCount(), kStereoJointCount - 2);
-  EXPECT_EQ(s.jointSet().points.size(), static_cast<std::size_t>(kStereoJointCount - 2));
+  // One slot per joint; the two that are not usable are NaN.
+  const JointSet js = s.jointSet();
+  ASSERT_EQ(js.points.size(), static_cast<std::size_t>(kStereoJointCount));
+  int unmeasured = 0;
+  for (const cv::Point3f& p : js.points) unmeasured += std::isnan(p.x) ? 1 : 0;
+  EXPECT_EQ(unmeasured, 2);
+}
+
+TEST(StereoDetector, AStillHandBecomesStableWhileWhichJointsAreUsableVaries) {
+  // A still hand whose pairs lose a different joint each frame (as real pairs do): the hold goes
+  // on over the joints the frames share, and each joint is averaged over the frames that had it.
+  Fixture fx;
+  StabilityOptions so;
+  so.hold_time_s = 0.3;
+  so.min_frames = 4;
+  StabilityMonitor monitor(so);
+  const std::array<std::pair<Finger, JointKind>, 4> lost = {{{Finger::Index, JointKind::Tip},
+                                                             {Finger::Ring, JointKind::Dip},
+                                                             {Finger::Little, JointKind::Mcp},
+                                                             {Finger::Middle, JointKind::Pip}}};
+  StabilityUpdate u;
+  for (int i = 0; i < 4; ++i) {
+    DetectionResult r = fx.right();
+    joint(r, lost[static_cast<std::size_t>(i)].first, lost[static_cast<std::size_t>(i)].second)
+        .valid = false;
+    const StereoResult s = fx.stereo.triangulateDetections(fx.left(), r, true);
+    EXPECT_EQ(s.usableJointCount(), kStereoJointCount - 1);
+    const JointSet js = s.jointSet();
+    u = monitor.update(s.guidanceResult(), 0.1 * i, &js);
+  }
+  EXPECT_EQ(u.state, GuidanceState::Stable);
+  ASSERT_TRUE(u.became_stable);
+  for (const cv::Point3f& p : u.stable_joints.points) EXPECT_TRUE(std::isfinite(p.x));
 }
 
 TEST(StereoDetector, ADetectionValidInOneImageOnlyIsMovement) {
