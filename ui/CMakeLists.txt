@@ -7,7 +7,7 @@ if(NOT FJ_BUILD_GUI)
 endif()
 
 # fingerjoint::ui - the widgets of the application.
-find_package(Qt6 6.4 REQUIRED COMPONENTS TextToSpeech)
+find_package(Qt6 6.4 REQUIRED COMPONENTS TextToSpeech Network)
 set(CMAKE_AUTOMOC ON)
 add_library(fj_ui
   background_dialog.cpp
@@ -21,11 +21,15 @@ add_library(fj_ui
   palette.cpp
   patient_window.cpp
   pipeline.cpp
+  robot/target_export.cpp
+  robot/target_publisher.cpp
   scan_controller.cpp
   session.cpp
   settings_dialog.cpp
 )
 target_include_directories(fj_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fj_ui PUBLIC fj_core fj_stability fj_sources fj_eval fj_charts Qt6::Widgets PRIVATE Qt6::TextToSpeech)
+target_link_libraries(fj_ui
+  PUBLIC fj_core fj_stability fj_sources fj_stereo fj_eval fj_charts Qt6::Widgets Qt6::Network
+  PRIVATE Qt6::TextToSpeech)
 target_compile_definitions(fj_ui PRIVATE FJ_VERSION="${PROJECT_VERSION}")
 fj_set_warnings(fj_ui)
