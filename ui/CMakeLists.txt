@@ -8,6 +8,7 @@ endif()
 
 # fingerjoint::ui - the widgets of the application.
 find_package(Qt6 6.4 REQUIRED COMPONENTS TextToSpeech Network)
+add_subdirectory(view3d)  # fj_view3d, when VTK 9 is found
 set(CMAKE_AUTOMOC ON)
 add_library(fj_ui
   background_dialog.cpp
