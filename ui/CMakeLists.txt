@@ -12,6 +12,7 @@ add_subdirectory(view3d)  # fj_view3d, when VTK 9 is found
 set(CMAKE_AUTOMOC ON)
 add_library(fj_ui
   background_dialog.cpp
+  calibration_runner.cpp
   cv_qt.cpp
   detection_panel.cpp
   evaluation_view.cpp
@@ -27,10 +28,17 @@ add_library(fj_ui
   scan_controller.cpp
   session.cpp
   settings_dialog.cpp
+  stereo_calibration_dialog.cpp
+  stereo_controller.cpp
+  stereo_mode.cpp
 )
 target_include_directories(fj_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fj_ui
   PUBLIC fj_core fj_stability fj_sources fj_stereo fj_eval fj_charts Qt6::Widgets Qt6::Network
   PRIVATE Qt6::TextToSpeech)
+if(TARGET fj_view3d)
+  target_link_libraries(fj_ui PRIVATE fj_view3d)
+  target_compile_definitions(fj_ui PRIVATE FJ_HAVE_VIEW3D=1)
+endif()
 target_compile_definitions(fj_ui PRIVATE FJ_VERSION="${PROJECT_VERSION}")
 fj_set_warnings(fj_ui)

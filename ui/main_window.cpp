@@ -27,6 +27,7 @@
 #include "settings_dialog.h"
 #include "settings_keys.h"
 #include "sources/demo_source.h"
+#include "stereo_mode.h"
 
 namespace fj::ui {
 
@@ -113,6 +114,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
     patient_->setExpectedHand(panel_->expectedHand());
   });
   controller_.setAutoRetry(3000);
+  stereo_ = new StereoMode(*this);  // before restoreSettings(): its dock's place is restored too
   restoreSettings();
   applyStoredOptions();
   refreshSessionList();
@@ -145,7 +147,7 @@ void MainWindow::buildActions() {
   u.file->addSeparator();
   u.quit = u.file->addAction(QString(), QKeySequence::Quit, this, &QWidget::close);
 
-  u.source = menuBar()->addMenu(QString());
+  u.source = source_menu_ = menuBar()->addMenu(QString());
   u.demo = u.source->addAction(QString(), QKeySequence(Qt::CTRL | Qt::Key_D), this,
                                &MainWindow::startDemo);
   u.camera = u.source->addAction(QString(), QKeySequence(Qt::CTRL | Qt::Key_K), this,

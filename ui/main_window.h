@@ -20,6 +20,7 @@ class DetectionPanel;
 class EvaluationView;
 class PatientWindow;
 class SettingsDialog;
+class StereoMode;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -35,6 +36,8 @@ class MainWindow : public QMainWindow {
   // Adds a dock from another mode (labelling, 3D view, evaluation) to the window and its View menu.
   void addModeDock(QDockWidget* dock, Qt::DockWidgetArea area);
   QMenu* toolsMenu() const { return tools_menu_; }
+  QMenu* sourceMenu() const { return source_menu_; }
+  StereoMode* stereoMode() const { return stereo_; }
 
  public slots:
   void startDemo();
@@ -78,6 +81,8 @@ class MainWindow : public QMainWindow {
   QLabel* source_label_ = nullptr;
   QMenu* view_menu_ = nullptr;
   QMenu* tools_menu_ = nullptr;
+  QMenu* source_menu_ = nullptr;
+  StereoMode* stereo_ = nullptr;
   QPointer<SettingsDialog> settings_;
   struct Ui;
   std::unique_ptr<Ui> ui_;

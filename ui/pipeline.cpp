@@ -7,6 +7,7 @@
 #include "detector/detector.h"
 #include "detector/errors.h"
 #include "detector/image_io.h"
+#include "stereo/stereo_detector.h"
 
 namespace fj::ui {
 namespace {
@@ -106,6 +107,19 @@ void Pipeline::setBackground(const cv::Mat& background) {
   std::lock_guard lock(mutex_);
   background_ = background.clone();
   background_changed_ = true;
+}
+
+void Pipeline::setStereoCalibration(std::shared_ptr<const core::StereoCalibration> calibration) {
+  if (calibration) calibration->check("stereo calibration");
+  std::lock_guard lock(mutex_);
+  stereo_calibration_ = std::move(calibration);
+  stereo_changed_ = true;
+  stability_options_changed_ = true;  // px and mm holds do not mix
+}
+
+std::shared_ptr<const core::StereoCalibration> Pipeline::stereoCalibration() const {
+  std::lock_guard lock(mutex_);
+  return stereo_calibration_;
 }
 
 cv::Mat Pipeline::background() const {
@@ -224,6 +238,7 @@ void Pipeline::captureLoop() {
 
 void Pipeline::detectLoop() {
   core::Detector detector;
+  std::unique_ptr<core::StereoDetector> stereo;
   core::StabilityMonitor monitor;
   RateMeter camera_rate, detect_rate;
   long long last_delivered = 0;
@@ -245,6 +260,19 @@ void Pipeline::detectLoop() {
       } catch (const core::Error&) {
         // Options were validated when set; keep the previous ones.
       }
+      if (stereo_changed_) {
+        stereo.reset();
+        if (stereo_calibration_) {
+          core::StereoOptions so;
+          so.detector = detector_options_;
+          stereo = std::make_unique<core::StereoDetector>(*stereo_calibration_, so);
+        }
+        stereo_changed_ = false;
+      } else if (stereo && detector_options_changed_) {
+        core::StereoOptions so = stereo->options();
+        so.detector = detector_options_;
+        stereo->setOptions(so);
+      }
       detector_options_changed_ = stability_options_changed_ = false;
       if (background_changed_) {
         try {
@@ -258,16 +286,33 @@ void Pipeline::detectLoop() {
     for (long long i = last_delivered; i < delivered; ++i) camera_fps = camera_rate.tick();
     last_delivered = delivered;
     ProcessedFrame out;
-    out.result = detector.detect(f.image);
-    if (out.result.status == core::Status::Error &&
-        out.result.hasReason(core::Reason::BackgroundSizeMismatch)) {
-      // The camera changed its resolution: the stored empty table no longer applies.
-      detector.setBackground(cv::Mat());
+    if (stereo && !f.right.empty()) {
+      // The empty-table frame of the mono pipeline is one camera's; the stereo detectors estimate
+      // the table from each frame.
+      auto r = std::make_shared<core::StereoResult>(stereo->detect(f.image, f.right));
+      const core::JointSet joints = r->jointSet();
+      out.result = r->guidanceResult();
+      out.stability = monitor.update(out.result, f.timestamp_s, &joints);
+      if (out.stability.became_stable) stereo->applyStableJoints(*r, out.stability.stable_joints);
+      const cv::Mat left = r->left_image.empty() ? f.image : r->left_image;
+      const cv::Mat right = r->right_image.empty() ? f.right : r->right_image;
+      // The view shows the image whose detection guides the patient.
+      const bool right_guides = &r->guidanceResult() == &r->right;
+      out.image = right_guides ? right : left;
+      out.right = right_guides ? left : right;
+      out.stereo = std::move(r);
+    } else {
       out.result = detector.detect(f.image);
+      if (out.result.status == core::Status::Error &&
+          out.result.hasReason(core::Reason::BackgroundSizeMismatch)) {
+        // The camera changed its resolution: the stored empty table no longer applies.
+        detector.setBackground(cv::Mat());
+        out.result = detector.detect(f.image);
+      }
+      out.stability = monitor.update(out.result, f.timestamp_s);
+      out.image = f.image;
+      out.right = f.right;
     }
-    out.stability = monitor.update(out.result, f.timestamp_s);
-    out.image = f.image;
-    out.right = f.right;
     out.timestamp_s = f.timestamp_s;
     out.index = f.index;
     out.camera_fps = camera_fps;

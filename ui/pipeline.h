@@ -14,18 +14,25 @@
 
 #include "detector/detection_result.h"
 #include "detector/detector_options.h"
+#include "geometry/stereo_calibration.h"
 #include "sources/frame_source.h"
 #include "stability/stability_monitor.h"
+#include "stereo/stereo_result.h"
 
 namespace fj::ui {
 
 struct ProcessedFrame {
-  cv::Mat image;  // BGR8, never modified after it is emitted (shared between threads)
+  // BGR8, never modified after it is emitted (shared between threads). With a stereo calibration
+  // and a stereo source: the rectified left and right images the detector saw.
+  cv::Mat image;
   cv::Mat right;  // stereo right image, or empty
   double timestamp_s = 0.0;
   long long index = 0;
-  core::DetectionResult result;
-  core::StabilityUpdate stability;
+  core::DetectionResult result;     // in px of `image`; the stereo result's guidance detection
+  core::StabilityUpdate stability;  // on 3D joints (mm) for stereo frames
+  // Stereo frames with a calibration loaded: the 3D joints and targets (with the joints averaged
+  // over the hold when stability.became_stable). Null otherwise.
+  std::shared_ptr<const core::StereoResult> stereo;
   double camera_fps = 0.0;     // frames delivered by the source per second
   double detection_fps = 0.0;  // frames detected per second
   long long dropped = 0;       // frames the detector never saw so far
@@ -47,6 +54,11 @@ class Pipeline : public QObject {
   core::DetectorOptions detectorOptions() const;
   void setStabilityOptions(const core::StabilityOptions& options);
   core::StabilityOptions stabilityOptions() const;
+  // With a calibration, stereo frames (Frame::right set) go through the stereo detector and the
+  // stability monitor compares the joints' 3D table positions (tolerance_mm); null goes back to
+  // detecting in the left image alone. Applies from the next frame.
+  void setStereoCalibration(std::shared_ptr<const core::StereoCalibration> calibration);
+  std::shared_ptr<const core::StereoCalibration> stereoCalibration() const;
   void setBackground(const cv::Mat& background);  // empty: estimate the table from each frame
   cv::Mat background() const;
 
@@ -85,6 +97,8 @@ class Pipeline : public QObject {
   bool stability_options_changed_ = true;
   cv::Mat background_;
   bool background_changed_ = true;
+  std::shared_ptr<const core::StereoCalibration> stereo_calibration_;
+  bool stereo_changed_ = false;
   int background_frames_wanted_ = 0;
   QString record_folder_;
   std::vector<std::pair<long long, cv::Mat>> write_queue_;

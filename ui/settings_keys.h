@@ -29,5 +29,12 @@ inline constexpr char kStabilityHoldS[] = "stability/hold_time_s";
 inline constexpr char kStabilityMinFrames[] = "stability/min_frames";
 inline constexpr char kLayers[] = "view/layers";
 inline constexpr char kFirstRunDone[] = "app/first_run_done";
+inline constexpr char kStereoCalibration[] = "stereo/calibration_file";  // loaded at start
+inline constexpr char kStereoPairsDir[] = "stereo/last_pairs_dir";
+inline constexpr char kStereoBoard[] = "stereo/board";  // e.g. chessboard:9x6:25mm
+inline constexpr char kLastTargetsDir[] = "stereo/last_targets_dir";
+inline constexpr char kRobotPublish[] = "robot/publish";  // bool, default false (off)
+inline constexpr char kRobotAddress[] = "robot/address";  // default 127.0.0.1
+inline constexpr char kRobotPort[] = "robot/port";        // default 47800; 0: any free port
 
 }  // namespace fj::ui::keys

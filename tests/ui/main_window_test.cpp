@@ -9,9 +9,15 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 
+#include <QDockWidget>
+#include <QLabel>
+#include <QSettings>
+
 #include "detection_panel.h"
 #include "main_window.h"
 #include "patient_window.h"
+#include "settings_keys.h"
+#include "stereo_mode.h"
 
 using namespace fj;
 
@@ -109,6 +115,34 @@ class MainWindowTest : public QObject {
     other.controller().openSession(dir.filePath(QStringLiteral("s")));
     QCOMPARE(other.controller().session().patient_code, QStringLiteral("T01"));
     QCOMPARE(other.controller().session().stable_sets.size(), 1);
+  }
+
+  void stereoCommandsAreInTheMenusAndTheRobotInterfaceIsOffUntilAsked() {
+    QSettings().setValue(ui::keys::kRobotPort, 0);  // any free port: tests run side by side
+    ui::MainWindow w;
+    ui::StereoMode* stereo = w.stereoMode();
+    QVERIFY(stereo);
+    QVERIFY(w.sourceMenu()->actions().contains(stereo->loadCalibrationAction()));
+    for (QAction* a : {stereo->wizardAction(), stereo->publishAction(), stereo->exportAction()})
+      QVERIFY(w.toolsMenu()->actions().contains(a));
+    QVERIFY(findAction(&w, QStringLiteral("Load stereo calibration…")));
+    QVERIFY(findAction(&w, QStringLiteral("Publish targets to robot")));
+    QCOMPARE(stereo->dock()->windowTitle(), QStringLiteral("3D view"));
+    // The offscreen platform has no OpenGL: the dock says so instead of failing.
+    QVERIFY(!stereo->view());
+    const QLabel* note = stereo->dock()->findChild<QLabel*>();
+    QVERIFY(note && note->text().contains(QStringLiteral("unavailable")));
+
+    QVERIFY(!stereo->controller().publishing());
+    QVERIFY(!stereo->exportAction()->isEnabled());
+    stereo->publishAction()->trigger();
+    QVERIFY(stereo->controller().publishing());
+    QCOMPARE(stereo->controller().publisher().address(), QHostAddress(QHostAddress::LocalHost));
+    QVERIFY(stereo->publishAction()->isChecked());
+    stereo->publishAction()->trigger();
+    QVERIFY(!stereo->controller().publishing());
+    QCOMPARE(QSettings().value(ui::keys::kRobotPublish).toBool(), false);
+    QSettings().remove(ui::keys::kRobotPort);
   }
 };
 

@@ -1,0 +1,59 @@
+#include "stereo_controller.h"
+
+#include "detector/errors.h"
+#include "robot/target_export.h"
+
+namespace fj::ui {
+
+StereoController::StereoController(Pipeline& pipeline, QObject* parent)
+    : QObject(parent), pipeline_(pipeline) {}
+
+QString StereoController::loadCalibration(const QString& path) {
+  try {
+    auto calibration = std::make_shared<const core::StereoCalibration>(
+        core::StereoCalibration::load(path.toStdString()));
+    pipeline_.setStereoCalibration(calibration);
+    calibration_ = std::move(calibration);
+    calibration_path_ = path;
+    last_stable_.reset();
+    emit calibrationChanged(true);
+    return {};
+  } catch (const core::Error& e) {
+    return tr("The stereo calibration could not be loaded: %1")
+        .arg(QString::fromStdString(e.what()));
+  }
+}
+
+void StereoController::clearCalibration() {
+  pipeline_.setStereoCalibration(nullptr);
+  calibration_.reset();
+  calibration_path_.clear();
+  last_stable_.reset();
+  emit calibrationChanged(false);
+}
+
+bool StereoController::setPublishing(bool on, const QString& address, quint16 port) {
+  if (!on) {
+    publisher_.stop();
+    return true;
+  }
+  return publisher_.start(QHostAddress(address), port);
+}
+
+QString StereoController::exportTargets(const QString& path) const {
+  if (!last_stable_ || !calibration_)
+    return tr(
+        "There are no scan targets to export yet: load a stereo calibration, start a stereo "
+        "source and hold the hand still until it is stable.");
+  return fj::ui::exportTargets(path, *last_stable_, calibration_->table_to_robot);
+}
+
+void StereoController::onFrame(const ProcessedFrame& frame) {
+  if (!frame.stereo || !frame.stability.became_stable || !calibration_) return;
+  last_stable_ = frame.stereo;
+  const std::uint64_t sequence =
+      publisher_.publish(*frame.stereo, calibration_->table_to_robot, frame.index);
+  emit stableTargets(frame.stereo->usableTargetCount(), sequence);
+}
+
+}  // namespace fj::ui

@@ -1,0 +1,202 @@
+#include "stereo_mode.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "main_window.h"
+#include "settings_keys.h"
+#include "stereo_calibration_dialog.h"
+#if defined(FJ_HAVE_VIEW3D)
+#include "view3d/view3d_widget.h"
+#endif
+
+namespace fj::ui {
+
+StereoMode::StereoMode(MainWindow& window)
+    : QObject(&window), window_(window), controller_(window.controller().pipeline()) {
+  auto* box = new QWidget(&window);
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(0, 0, 0, 0);
+  auto* bar = new QToolBar(box);
+  layout->addWidget(bar);
+#if defined(FJ_HAVE_VIEW3D)
+  if (openGLAvailable()) view_ = new View3dWidget(box);
+#endif
+  if (view_) {
+    layout->addWidget(view_, 1);
+    top_ = bar->addAction(QString(), this, [this] { view_->setView(Scene3d::View::Top); });
+    side_ = bar->addAction(QString(), this, [this] { view_->setView(Scene3d::View::Side); });
+    camera_ = bar->addAction(QString(), this, [this] { view_->setView(Scene3d::View::Camera); });
+    snapshot_ = bar->addAction(QString(), this, [this] {
+      const QString path = QFileDialog::getSaveFileName(
+          &window_, tr("Save 3D snapshot"), QStringLiteral("view3d.png"), tr("PNG image (*.png)"));
+      if (!path.isEmpty() && !view_->saveSnapshot(path))
+        QMessageBox::warning(&window_, tr("3D view"), tr("Cannot write %1.").arg(path));
+    });
+  } else {
+    bar->hide();
+    unavailable_ = new QLabel(box);
+    unavailable_->setWordWrap(true);
+    unavailable_->setAlignment(Qt::AlignCenter);
+    layout->addWidget(unavailable_, 1);
+  }
+  dock_ = new QDockWidget(&window);
+  dock_->setObjectName(QStringLiteral("View3dDock"));
+  dock_->setWidget(box);
+  window.addModeDock(dock_, Qt::BottomDockWidgetArea);
+
+  load_ = window.sourceMenu()->addAction(QString(), this, [this] {
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(
+        &window_, tr("Load stereo calibration"),
+        QFileInfo(settings.value(keys::kStereoCalibration).toString()).path(),
+        tr("Calibration (*.yaml *.yml);;All files (*)"));
+    if (!path.isEmpty()) loadCalibrationFile(path);
+  });
+  QMenu* tools = window.toolsMenu();
+  tools->addSeparator();
+  wizard_ = tools->addAction(QString(), this, [this] { openWizard(); });
+  publish_ = tools->addAction(QString());
+  publish_->setCheckable(true);
+  connect(publish_, &QAction::triggered, this, &StereoMode::setPublishing);
+  export_ = tools->addAction(QString(), this, [this] {
+    QSettings settings;
+    const QString path = QFileDialog::getSaveFileName(
+        &window_, tr("Export scan targets"),
+        settings.value(keys::kLastTargetsDir).toString() + QStringLiteral("/targets.json"),
+        tr("JSON (*.json)"));
+    if (path.isEmpty()) return;
+    settings.setValue(keys::kLastTargetsDir, QFileInfo(path).path());
+    exportTargetsTo(path);
+  });
+
+  connect(&window.controller(), &ScanController::frameReady, this,
+          [this](const QImage&, const ProcessedFrame& frame) {
+            controller_.onFrame(frame);
+#if defined(FJ_HAVE_VIEW3D)
+            if (view_ && frame.stereo) view_->setResult(*frame.stereo);
+#endif
+          });
+  connect(
+      &controller_, &StereoController::stableTargets, this, [this](int usable, quint64 sequence) {
+        showStatus(
+            sequence > 0
+                ? tr("Stable 3D joint set: %1 usable scan targets, sent to the robot (message %2).")
+                      .arg(usable)
+                      .arg(sequence)
+                : tr("Stable 3D joint set: %1 usable scan targets.").arg(usable));
+      });
+  connect(&controller_, &StereoController::calibrationChanged, this, [this](bool loaded) {
+#if defined(FJ_HAVE_VIEW3D)
+    if (view_ && loaded) view_->setCalibration(*controller_.calibration());
+    if (view_ && !loaded) view_->clearResult();
+#endif
+    export_->setEnabled(loaded);
+  });
+  window.installEventFilter(this);
+  retranslate();
+
+  QSettings settings;
+  export_->setEnabled(false);
+  const QString stored = settings.value(keys::kStereoCalibration).toString();
+  if (!stored.isEmpty()) {
+    const QString error = controller_.loadCalibration(stored);
+    if (!error.isEmpty()) showStatus(error);
+  }
+  if (settings.value(keys::kRobotPublish, false).toBool()) setPublishing(true);
+}
+
+StereoMode::~StereoMode() = default;
+
+void StereoMode::showStatus(const QString& message) {
+  window_.statusBar()->showMessage(message, 8000);
+}
+
+void StereoMode::loadCalibrationFile(const QString& path) {
+  const QString error = controller_.loadCalibration(path);
+  if (!error.isEmpty()) {
+    QMessageBox::warning(&window_, tr("Stereo calibration"), error);
+    return;
+  }
+  QSettings().setValue(keys::kStereoCalibration, path);
+  showStatus(tr("Stereo calibration %1 loaded (baseline %2 mm): stereo sources are triangulated.")
+                 .arg(QFileInfo(path).fileName())
+                 .arg(controller_.calibration()->baselineMm(), 0, 'f', 1));
+}
+
+void StereoMode::setPublishing(bool on) {
+  QSettings settings;
+  const QString address =
+      settings.value(keys::kRobotAddress, QStringLiteral("127.0.0.1")).toString();
+  const int port = settings.value(keys::kRobotPort, TargetPublisher::kDefaultPort).toInt();
+  bool ok = port >= 0 && port < 65536;  // 0: a free port chosen by the system
+  if (ok) ok = controller_.setPublishing(on, address, static_cast<quint16>(port));
+  const bool listening = controller_.publishing();
+  publish_->setChecked(listening);
+  settings.setValue(keys::kRobotPublish, listening);
+  if (!ok) {
+    const QString why = port >= 0 && port < 65536
+                            ? controller_.publishError()
+                            : tr("The robot port %1 in the settings is not a TCP port.").arg(port);
+    QMessageBox::warning(&window_, tr("Robot interface"), why);
+    return;
+  }
+  showStatus(listening ? tr("Publishing scan targets to the robot on %1 port %2.")
+                             .arg(controller_.publisher().address().toString())
+                             .arg(controller_.publisher().port())
+                       : tr("Stopped publishing scan targets."));
+}
+
+void StereoMode::exportTargetsTo(const QString& path) {
+  const QString error = controller_.exportTargets(path);
+  if (!error.isEmpty()) {
+    QMessageBox::warning(&window_, tr("Export scan targets"), error);
+    return;
+  }
+  showStatus(tr("Scan targets written to %1.").arg(path));
+}
+
+StereoCalibrationDialog* StereoMode::openWizard() {
+  if (!dialog_) {
+    dialog_ = new StereoCalibrationDialog(&window_);
+    dialog_->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog_, &StereoCalibrationDialog::calibrationSaved, this,
+            &StereoMode::loadCalibrationFile);
+  }
+  dialog_->show();
+  dialog_->raise();
+  return dialog_;
+}
+
+bool StereoMode::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == &window_ && event->type() == QEvent::LanguageChange) retranslate();
+  return QObject::eventFilter(watched, event);
+}
+
+void StereoMode::retranslate() {
+  dock_->setWindowTitle(tr("3D view"));
+  load_->setText(tr("Load stereo &calibration…"));
+  wizard_->setText(tr("Stereo calibration &wizard…"));
+  publish_->setText(tr("&Publish targets to robot"));
+  export_->setText(tr("E&xport targets…"));
+  if (top_) {
+    top_->setText(tr("Top"));
+    side_->setText(tr("Side"));
+    camera_->setText(tr("Camera"));
+    snapshot_->setText(tr("Snapshot…"));
+  }
+  if (unavailable_)
+    unavailable_->setText(tr("The 3D view is unavailable: this display offers no OpenGL 3.2."));
+}
+
+}  // namespace fj::ui

@@ -1,0 +1,60 @@
+// The stereo mode of the main window: the "3D view" dock, "Load stereo calibration..." in the
+// Source menu, and in the Tools menu the stereo calibration wizard, "Publish targets to robot" and
+// "Export targets...". Owns the StereoController; the main window only creates it.
+#pragma once
+
+#include <QObject>
+#include <QPointer>
+
+#include "stereo_controller.h"
+
+class QAction;
+class QDockWidget;
+class QLabel;
+
+namespace fj::ui {
+
+class MainWindow;
+class StereoCalibrationDialog;
+class View3dWidget;
+
+class StereoMode : public QObject {
+  Q_OBJECT
+ public:
+  // Adds the dock and the actions to `window` and restores the stored calibration and robot
+  // settings (publishing stays off unless the settings switch it on).
+  explicit StereoMode(MainWindow& window);
+  ~StereoMode() override;
+
+  StereoController& controller() { return controller_; }
+  QDockWidget* dock() const { return dock_; }
+  View3dWidget* view() const { return view_; }  // null when OpenGL is unavailable
+  QAction* loadCalibrationAction() const { return load_; }
+  QAction* wizardAction() const { return wizard_; }
+  QAction* publishAction() const { return publish_; }
+  QAction* exportAction() const { return export_; }
+
+  // The commands behind the actions (also for tests).
+  void loadCalibrationFile(const QString& path);
+  void setPublishing(bool on);
+  void exportTargetsTo(const QString& path);
+  StereoCalibrationDialog* openWizard();
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void retranslate();
+  void showStatus(const QString& message);
+
+  MainWindow& window_;
+  StereoController controller_;
+  QDockWidget* dock_ = nullptr;
+  View3dWidget* view_ = nullptr;
+  QLabel* unavailable_ = nullptr;
+  QAction *load_ = nullptr, *wizard_ = nullptr, *publish_ = nullptr, *export_ = nullptr;
+  QAction *top_ = nullptr, *side_ = nullptr, *camera_ = nullptr, *snapshot_ = nullptr;
+  QPointer<StereoCalibrationDialog> dialog_;
+};
+
+}  // namespace fj::ui
