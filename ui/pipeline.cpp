@@ -54,6 +54,9 @@ void Pipeline::start(std::unique_ptr<core::FrameSource> source) {
     has_latest_ = false;
     delivered_ = processed_ = 0;
     stability_options_changed_ = true;  // a new source starts a new hold
+    // The detection thread's detectors are new: give them the current options, background and
+    // stereo calibration.
+    detector_options_changed_ = background_changed_ = stereo_changed_ = true;
   }
   stopping_ = false;
   running_ = true;
@@ -260,19 +263,24 @@ void Pipeline::detectLoop() {
       } catch (const core::Error&) {
         // Options were validated when set; keep the previous ones.
       }
-      if (stereo_changed_) {
-        stereo.reset();
-        if (stereo_calibration_) {
-          core::StereoOptions so;
+      try {
+        if (stereo_changed_) {
+          stereo.reset();
+          if (stereo_calibration_) {
+            core::StereoOptions so;
+            so.detector = detector_options_;
+            stereo = std::make_unique<core::StereoDetector>(*stereo_calibration_, so);
+          }
+        } else if (stereo && detector_options_changed_) {
+          core::StereoOptions so = stereo->options();
           so.detector = detector_options_;
-          stereo = std::make_unique<core::StereoDetector>(*stereo_calibration_, so);
+          stereo->setOptions(so);
         }
-        stereo_changed_ = false;
-      } else if (stereo && detector_options_changed_) {
-        core::StereoOptions so = stereo->options();
-        so.detector = detector_options_;
-        stereo->setOptions(so);
+      } catch (const core::Error&) {
+        // The calibration and the options were validated when set; should they still fail, the
+        // frames are detected in the left image alone.
       }
+      stereo_changed_ = false;
       detector_options_changed_ = stability_options_changed_ = false;
       if (background_changed_) {
         try {

@@ -75,6 +75,14 @@ class View3dWidgetTest : public QObject {
  private slots:
   void initTestCase() { QVERIFY2(fj::ui::openGLAvailable(), "no OpenGL 3.2 (run under xvfb-run)"); }
 
+  void aViewNeverShownIsDestroyedQuietly() {
+    auto* view = new ui::View3dWidget;
+    view->setCalibration(rig());
+    view->setResult(hand(true));
+    QVERIFY(!view->project({0, 0, 0}));  // no size yet
+    delete view;
+  }
+
   void jointsHaveTheirColourWhereTheyAreProjected() {
     ui::View3dWidget view;
     view.resize(640, 480);

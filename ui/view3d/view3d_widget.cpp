@@ -49,6 +49,8 @@ View3dWidget::View3dWidget(QWidget* parent)
 }
 
 View3dWidget::~View3dWidget() {
+  if (!context()) return;  // never shown: VTK holds no GL resources
+  // VTK releases its GL resources in the context they were made in.
   makeCurrent();
   window_->Finalize();
   doneCurrent();
