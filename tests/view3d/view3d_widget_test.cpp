@@ -106,6 +106,7 @@ class View3dWidgetTest : public QObject {
                                             : ui::Scene3dColours::kUnusableJoint);
       QVERIFY2(near(seen, want, 40), qPrintable(QString::fromStdString(j.name()) + ": " +
                                                 text(seen) + " instead of " + text(want)));
+      QCOMPARE(seen.alpha(), 255);  // opaque: Qt composites and grabs the alpha too
     }
     // Between the fingers the table shows, not a joint.
     const auto gap = view.project({-52, 55, 0});
@@ -142,6 +143,13 @@ class View3dWidgetTest : public QObject {
     const QColor seen = image.pixelColor((p.value() * dpr).toPoint());
     QVERIFY2(seen.blue() > seen.red() + 30 && seen.blue() > seen.green() + 20,
              qPrintable(text(seen)));
+    QCOMPARE(seen.alpha(), 255);  // the translucent box blends over the table, not the window
+    QCOMPARE(image.pixelColor(2, 2).alpha(), 255);  // the background
+    // The same through QWidget::grab (as window screenshots are taken), which composites the
+    // framebuffer's alpha.
+    const QImage grabbed = view.grab().toImage();
+    const QColor composited = grabbed.pixelColor((p.value() * dpr).toPoint());
+    QVERIFY2(near(composited, seen, 8), qPrintable(text(composited) + " vs " + text(seen)));
   }
 
   void mouseDragTurnsTheView() {

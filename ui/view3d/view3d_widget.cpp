@@ -14,6 +14,7 @@
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QWheelEvent>
 
 namespace fj::ui {
@@ -131,6 +132,13 @@ void View3dWidget::paintGL() {
   scene_.renderer()->ResetCameraClippingRange();
   window_->Render();
   window_->SetReadyForRendering(false);
+  // VTK leaves the alpha it blended with in the framebuffer (the translucent footprints, a clear
+  // alpha of 0), which Qt would composite and grab as transparency: make every pixel opaque.
+  QOpenGLFunctions* gl = context()->functions();
+  gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  gl->glClearColor(0.f, 0.f, 0.f, 1.f);
+  gl->glClear(GL_COLOR_BUFFER_BIT);
+  gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   since_render_.restart();
 }
 
