@@ -45,9 +45,12 @@ test -s "$root/usr/share/man/man1/fingerjoint.1.gz" && test -s "$root/usr/share/
 
 # Every option of every --help must appear in the man page.
 check_options() {  # $1 man page, then the help text on stdin
-  local page=$1 missing=0
+  local page=$1 missing=0 text
+  # Read the page once: with pipefail, `zcat | grep -q` fails at random once the page is longer
+  # than a pipe buffer (grep quits at the first match and zcat dies of SIGPIPE).
+  text=$(zcat "$page" | sed 's/\\-/-/g')
   for opt in $(grep -oE -- '--[a-z][a-z0-9-]+' | sort -u); do
-    if ! zcat "$page" | sed 's/\\-/-/g' | grep -q -- "$opt"; then echo "$(basename "$page") lacks $opt"; missing=1; fi
+    if ! grep -q -- "$opt" <<< "$text"; then echo "$(basename "$page") lacks $opt"; missing=1; fi
   done
   return $missing
 }
