@@ -25,3 +25,6 @@ add_test(NAME translation_test_danish_locale COMMAND translation_test defaultFol
 set_tests_properties(translation_test_danish_locale PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANG=da_DK.UTF-8;LANGUAGE=;LC_ALL=;LC_MESSAGES=;FJ_EXPECT_SYSTEM_LANGUAGE=da;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/translation_test_danish_config"
   TIMEOUT 120)
+fj_add_qttest(target_publisher_test)
+fj_add_qttest(stereo_pipeline_test fj_synth)
+fj_add_qttest(calibration_runner_test fj_synth)
