@@ -39,6 +39,8 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(app)
+# Qt 6 at the top, so that its targets and macros are seen in every folder (ui, translations, tests).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets)
 add_subdirectory(ui)  # always: fj_charts draws the CLI's evaluation plots; widgets need FJ_BUILD_GUI
 if(TARGET fj_ui)
   add_subdirectory(translations)  # embedded into fj_ui's resources

@@ -365,6 +365,41 @@
     </message>
 </context>
 <context>
+    <name>fj::ui::CalibrationRunner</name>
+    <message>
+        <source>A calibration is already running.</source>
+        <translation>En kalibrering kører allerede.</translation>
+    </message>
+    <message>
+        <source>Calibration cancelled.</source>
+        <translation>Kalibreringen blev annulleret.</translation>
+    </message>
+    <message>
+        <source>Calibration failed: %1</source>
+        <translation>Kalibreringen mislykkedes: %1</translation>
+    </message>
+    <message>
+        <source>RMS reprojection error: left %1 px, right %2 px, stereo %3 px.</source>
+        <translation>RMS-reprojektionsfejl: venstre %1 px, højre %2 px, stereo %3 px.</translation>
+    </message>
+    <message>
+        <source>Baseline %1 mm; %2 of %3 pairs used; table frame from pair &quot;%4&quot;%5.</source>
+        <translation>Basislinje %1 mm; %2 af %3 par brugt; bordets koordinatsystem fra parret &quot;%4&quot;%5.</translation>
+    </message>
+    <message>
+        <source> (not known to lie flat)</source>
+        <translation> (ikke kendt at ligge fladt)</translation>
+    </message>
+    <message>
+        <source>Rejected pairs:</source>
+        <translation>Afviste par:</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Advarsel: %1</translation>
+    </message>
+</context>
+<context>
     <name>fj::ui::DetectionPanel</name>
     <message>
         <source>Thumb</source>
@@ -2025,6 +2060,191 @@ Område: %5 til %6</translation>
     <message>
         <source>Settings</source>
         <translation>Indstillinger</translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::StereoCalibrationDialog</name>
+    <message>
+        <source>Stereo calibration</source>
+        <translation>Stereokalibrering</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Gennemse...</translation>
+    </message>
+    <message>
+        <source>Folder of board pairs</source>
+        <translation>Mappe med billedpar af kalibreringspladen</translation>
+    </message>
+    <message>
+        <source>chessboard:COLSxROWS:SQUAREmm (inner corners) or charuco:COLSxROWS:SQUAREmm:MARKERmm[:DICT] (squares)</source>
+        <translation>chessboard:KOLONNERxRÆKKER:FELTmm (indre hjørner) eller charuco:KOLONNERxRÆKKER:FELTmm:MARKØRmm[:ORDBOG] (felter)</translation>
+    </message>
+    <message>
+        <source>a pair named *table*</source>
+        <translation>et par med navnet *table*</translation>
+    </message>
+    <message>
+        <source>Board pairs folder:</source>
+        <translation>Mappe med pladepar:</translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation>Plade:</translation>
+    </message>
+    <message>
+        <source>Pair lying on the table:</source>
+        <translation>Par der ligger på bordet:</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Kalibrér</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>Gem...</translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation>Kalibrerer...</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Færdig</translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation>Mislykkedes</translation>
+    </message>
+    <message>
+        <source>Nothing to save: run the calibration first.</source>
+        <translation>Intet at gemme: kør kalibreringen først.</translation>
+    </message>
+    <message>
+        <source>Save stereo calibration</source>
+        <translation>Gem stereokalibrering</translation>
+    </message>
+    <message>
+        <source>Calibration (*.yaml *.yml)</source>
+        <translation>Kalibrering (*.yaml *.yml)</translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::StereoController</name>
+    <message>
+        <source>The stereo calibration could not be loaded: %1</source>
+        <translation>Stereokalibreringen kunne ikke indlæses: %1</translation>
+    </message>
+    <message>
+        <source>There are no scan targets to export yet: load a stereo calibration, start a stereo source and hold the hand still until it is stable.</source>
+        <translation>Der er endnu ingen scanningsmål at eksportere: indlæs en stereokalibrering, start en stereokilde, og hold hånden stille, til den er stabil.</translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::StereoMode</name>
+    <message>
+        <source>Save 3D snapshot</source>
+        <translation>Gem 3D-billede</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-billede (*.png)</translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation>3D-visning</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>Kan ikke skrive %1.</translation>
+    </message>
+    <message>
+        <source>Load stereo calibration</source>
+        <translation>Indlæs stereokalibrering</translation>
+    </message>
+    <message>
+        <source>Calibration (*.yaml *.yml);;All files (*)</source>
+        <translation>Kalibrering (*.yaml *.yml);;Alle filer (*)</translation>
+    </message>
+    <message>
+        <source>Export scan targets</source>
+        <translation>Eksportér scanningsmål</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>Stable 3D joint set: %1 usable scan targets, sent to the robot (message %2).</source>
+        <translation>Stabilt 3D-ledsæt: %1 brugbare scanningsmål, sendt til robotten (besked %2).</translation>
+    </message>
+    <message>
+        <source>Stable 3D joint set: %1 usable scan targets.</source>
+        <translation>Stabilt 3D-ledsæt: %1 brugbare scanningsmål.</translation>
+    </message>
+    <message>
+        <source>Stereo calibration</source>
+        <translation>Stereokalibrering</translation>
+    </message>
+    <message>
+        <source>Stereo calibration %1 loaded (baseline %2 mm): stereo sources are triangulated.</source>
+        <translation>Stereokalibrering %1 indlæst (basislinje %2 mm): stereokilder trianguleres.</translation>
+    </message>
+    <message>
+        <source>The robot port %1 in the settings is not a TCP port.</source>
+        <translation>Robotporten %1 i indstillingerne er ikke en TCP-port.</translation>
+    </message>
+    <message>
+        <source>Robot interface</source>
+        <translation>Robotgrænseflade</translation>
+    </message>
+    <message>
+        <source>Publishing scan targets to the robot on %1 port %2.</source>
+        <translation>Sender scanningsmål til robotten på %1 port %2.</translation>
+    </message>
+    <message>
+        <source>Stopped publishing scan targets.</source>
+        <translation>Stoppede med at sende scanningsmål.</translation>
+    </message>
+    <message>
+        <source>Scan targets written to %1.</source>
+        <translation>Scanningsmål skrevet til %1.</translation>
+    </message>
+    <message>
+        <source>Load stereo &amp;calibration…</source>
+        <translation>Indlæs stereo&amp;kalibrering…</translation>
+    </message>
+    <message>
+        <source>Stereo calibration &amp;wizard…</source>
+        <translation>&amp;Guide til stereokalibrering…</translation>
+    </message>
+    <message>
+        <source>&amp;Publish targets to robot</source>
+        <translation>&amp;Send mål til robotten</translation>
+    </message>
+    <message>
+        <source>E&amp;xport targets…</source>
+        <translation>E&amp;ksportér mål…</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Oppefra</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Fra siden</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <source>Snapshot…</source>
+        <translation>Gem billede…</translation>
+    </message>
+    <message>
+        <source>The 3D view is unavailable: this display offers no OpenGL 3.2.</source>
+        <translation>3D-visningen er ikke tilgængelig: denne skærm understøtter ikke OpenGL 3.2.</translation>
     </message>
 </context>
 <context>

@@ -365,6 +365,41 @@
     </message>
 </context>
 <context>
+    <name>fj::ui::CalibrationRunner</name>
+    <message>
+        <source>A calibration is already running.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS reprojection error: left %1 px, right %2 px, stereo %3 px.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baseline %1 mm; %2 of %3 pairs used; table frame from pair &quot;%4&quot;%5.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (not known to lie flat)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rejected pairs:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>fj::ui::DetectionPanel</name>
     <message>
         <source>Thumb</source>
@@ -2024,6 +2059,191 @@ Bereich: %5 bis %6</translation>
     <message>
         <source>Settings</source>
         <translation>Einstellungen</translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::StereoCalibrationDialog</name>
+    <message>
+        <source>Stereo calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folder of board pairs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chessboard:COLSxROWS:SQUAREmm (inner corners) or charuco:COLSxROWS:SQUAREmm:MARKERmm[:DICT] (squares)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a pair named *table*</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Board pairs folder:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pair lying on the table:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrating...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to save: run the calibration first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save stereo calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration (*.yaml *.yml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::StereoController</name>
+    <message>
+        <source>The stereo calibration could not be loaded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There are no scan targets to export yet: load a stereo calibration, start a stereo source and hold the hand still until it is stable.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::StereoMode</name>
+    <message>
+        <source>Save 3D snapshot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load stereo calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration (*.yaml *.yml);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export scan targets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stable 3D joint set: %1 usable scan targets, sent to the robot (message %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stable 3D joint set: %1 usable scan targets.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stereo calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stereo calibration %1 loaded (baseline %2 mm): stereo sources are triangulated.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot port %1 in the settings is not a TCP port.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot interface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Publishing scan targets to the robot on %1 port %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped publishing scan targets.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scan targets written to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load stereo &amp;calibration…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stereo calibration &amp;wizard…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Publish targets to robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>E&amp;xport targets…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation type="unfinished">Kamera</translation>
+    </message>
+    <message>
+        <source>Snapshot…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The 3D view is unavailable: this display offers no OpenGL 3.2.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

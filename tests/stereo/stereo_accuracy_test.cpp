@@ -108,7 +108,7 @@ Run runTable(TableChoice table, int pairs, std::uint64_t seed) {
 }
 
 // Pairs per table colour: FJ_STEREO_ACCURACY_PAIRS (e.g. 100 for the full measurement), else
-// `fallback`. The detector accepts fewer pairs on the light table (7 of 40 with seed 502 against
+// `fallback`. The detector accepts fewer pairs on the light table (7 of 60 with seed 502 against
 // 6 of 20 on the dark one), so the light table needs more pairs for a usable sample.
 int pairsPerTable(int fallback) {
   const char* env = std::getenv("FJ_STEREO_ACCURACY_PAIRS");
@@ -153,10 +153,11 @@ TEST(StereoAccuracy, GeneratedPairsOnADarkTable) {
 }
 
 TEST(StereoAccuracy, GeneratedPairsOnALightTable) {
-  // Measured with 40 pairs: median 2.76 mm, 54 % within 3 mm; along-finger truth 78 % within
-  // 3 mm (as fingerjoint-cli synth --stereo --count 40 --seed 502 --table light, then
-  // detect-stereo --truth, reports).
-  check(runTable(TableChoice::Light, pairsPerTable(40), 502), "light", {0.7, 3.5, 0.45});
+  // Measured with 60 pairs: 7 triangulated, 72 joints, median 2.08 mm, 90 % within 4.32 mm;
+  // along-finger truth: median 0.48 mm (as fingerjoint-cli synth --stereo --count 60 --seed 502
+  // --table light, then detect-stereo --truth, reports). With 40 pairs only 29 joints remain
+  // (3 pairs), too few for the statistics.
+  check(runTable(TableChoice::Light, pairsPerTable(60), 502), "light", {0.7, 3.5, 0.45});
 }
 
 }  // namespace
