@@ -2,24 +2,17 @@
 
 #include <cmath>
 #include <opencv2/core/persistence.hpp>
-#include <sstream>
 #include <vector>
 
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
+#include "geometry/calibration_errors.h"
 
 namespace fj::core {
 namespace {
 
-[[noreturn]] void fail(const std::string& subject, const std::string& key, const std::string& why) {
-  throw Error(ErrorCode::InvalidCalibration, subject, "key '" + key + "': " + why);
-}
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using calibration_file::fail;
+using calibration_file::num;
 
 cv::Mat toCv(const Eigen::MatrixXd& m) {
   cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_64F);

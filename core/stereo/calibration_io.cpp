@@ -8,20 +8,14 @@
 
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
+#include "geometry/calibration_errors.h"
 #include "stereo/rectification.h"
 
 namespace fj::core {
 namespace {
 
-[[noreturn]] void fail(const std::string& subject, const std::string& key, const std::string& why) {
-  throw Error(ErrorCode::InvalidCalibration, subject, "key '" + key + "': " + why);
-}
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using calibration_file::fail;
+using calibration_file::num;
 
 Eigen::Matrix3d rotationOf(const RosCameraInfo& info, const std::string& subject) {
   Eigen::Matrix3d R;
