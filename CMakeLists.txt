@@ -26,7 +26,8 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(FingerJointWarnings)
 include(GNUInstallDirs)
 
-# Only the OpenCV modules that do not link Qt 5 (never highgui, cvv or ccalib).
+# Only the OpenCV modules that do not link Qt 5 (never the GUI module or the contrib modules that
+# pull it in).
 find_package(OpenCV 4.5 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

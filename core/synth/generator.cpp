@@ -6,6 +6,7 @@
 #include <string>
 
 #include "detector/errors.h"
+#include "synth/renderer.h"
 
 namespace fj::core {
 namespace {
@@ -17,17 +18,6 @@ constexpr double kPi = std::numbers::pi;
 enum Stream : std::uint64_t { kHand = 1, kPlace = 2, kTable = 3, kExtras = 4, kNoise = 5 };
 std::uint64_t streamId(std::int64_t index, Stream s) {
   return static_cast<std::uint64_t>(index + 1) * 16u + s;
-}
-
-cv::Mat lit(const cv::Mat& albedo, const cv::Mat& light) {
-  cv::Mat out(albedo.size(), CV_32FC3);
-  for (int v = 0; v < out.rows; ++v) {
-    const cv::Vec3f* A = albedo.ptr<cv::Vec3f>(v);
-    const float* L = light.ptr<float>(v);
-    cv::Vec3f* O = out.ptr<cv::Vec3f>(v);
-    for (int u = 0; u < out.cols; ++u) O[u] = A[u] * L[u];
-  }
-  return out;
 }
 
 TableKind chooseTable(TableChoice c, Rng& rng) {

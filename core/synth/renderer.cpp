@@ -523,4 +523,15 @@ HandLayer renderHand(const HeightField& field, const ShadowMap& shadow, const Ca
   return layer;
 }
 
+cv::Mat lit(const cv::Mat& albedo, const cv::Mat& light) {
+  cv::Mat out(albedo.size(), CV_32FC3);
+  for (int v = 0; v < out.rows; ++v) {
+    const cv::Vec3f* A = albedo.ptr<cv::Vec3f>(v);
+    const float* L = light.ptr<float>(v);
+    cv::Vec3f* O = out.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < out.cols; ++u) O[u] = A[u] * L[u];
+  }
+  return out;
+}
+
 }  // namespace fj::core

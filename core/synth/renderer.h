@@ -49,4 +49,8 @@ HandLayer renderHand(const HeightField& field, const ShadowMap& shadow, const Ca
 cv::Rect projectedBox(const PinholeCamera& camera, const HandPose& pose, const Eigen::Vector2d& lo,
                       const Eigen::Vector2d& hi, double height);
 
+// The table's (or the hand's) colour under the light: per pixel albedo (CV_32FC3) times light
+// (CV_32F), the clean image before noise.
+cv::Mat lit(const cv::Mat& albedo, const cv::Mat& light);
+
 }  // namespace fj::core

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detector/errors.h"
+#include "synth/renderer.h"
 
 #ifdef FJ_HAVE_ARUCO
 #include <opencv2/aruco/charuco.hpp>
@@ -18,17 +19,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::uint64_t streamOf(std::int64_t index, std::uint64_t s) {
   return static_cast<std::uint64_t>(index + 1) * 16u + s;
-}
-
-cv::Mat lit(const cv::Mat& albedo, const cv::Mat& light) {
-  cv::Mat out(albedo.size(), CV_32FC3);
-  for (int v = 0; v < out.rows; ++v) {
-    const cv::Vec3f* A = albedo.ptr<cv::Vec3f>(v);
-    const float* L = light.ptr<float>(v);
-    cv::Vec3f* O = out.ptr<cv::Vec3f>(v);
-    for (int u = 0; u < out.cols; ++u) O[u] = A[u] * L[u];
-  }
-  return out;
 }
 
 // A board pattern: grey level (0..1 reflectance) at board coordinates (mm).
