@@ -5,19 +5,14 @@
 #include <QWidget>
 
 #include "detector/detection_result.h"
+#include "detector/overlay.h"
 
 namespace fj::ui {
 
-struct Layers {
-  bool hand_area = true;
-  bool centre_axes = true;
-  bool tips = true;
-  bool gaps = true;
-  bool finger_vectors = true;
-  bool joints = true;
-  bool labels = true;
+// The detector's overlay layers (as the CLI draws them) and the working area, which only the
+// live view knows.
+struct Layers : core::OverlayLayers {
   bool working_area = true;
-  bool reasons = true;
 };
 
 class LiveView : public QWidget {

@@ -90,6 +90,21 @@ cv::Mat toBgr8(const cv::Mat& image, const std::string& subject) {
   }
 }
 
+cv::Mat toGrey8(const cv::Mat& image) {
+  cv::Mat grey;
+  if (image.channels() == 3)
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  else
+    grey = image;
+  if (grey.depth() == CV_16U)
+    grey.convertTo(grey, CV_8U, 1.0 / 257.0);
+  else if (grey.depth() != CV_8U)
+    grey.convertTo(grey, CV_8U);
+  return grey;
+}
+
 cv::Mat loadImage(const std::filesystem::path& path) {
   const std::string data = readFile(path);
   const std::string name = path.string();

@@ -16,6 +16,10 @@ inline constexpr int kMaxImageSide = 16384;
 // outside [kMinImageSide, kMaxImageSide]. Returns `image` itself (no copy) when it is already BGR8.
 cv::Mat toBgr8(const cv::Mat& image, const std::string& subject);
 
+// The 8-bit grey image of a grey, BGR or BGRA image of 8 or 16 bits (16-bit is scaled by 1/257).
+// Returns `image` itself (no copy) when it is already 8-bit grey.
+cv::Mat toGrey8(const cv::Mat& image);
+
 // Reads an image file and converts it with toBgr8. Checks before decoding that the file exists, is
 // not empty and, for JPEG and PNG, is not truncated (OpenCV would otherwise silently decode a
 // grey-padded partial image). Throws Error(FileNotFound / FileEmpty / FileTruncated /

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "detector/errors.h"
+#include "detector/image_io.h"
 
 #if defined(FJ_HAVE_ARUCO)
 #include <opencv2/aruco/charuco.hpp>
@@ -264,14 +265,7 @@ bool charucoSupported() {
 
 BoardDetection detectBoard(const cv::Mat& image, const BoardSpec& spec, int min_charuco_corners) {
   BoardDetection out;
-  cv::Mat grey;
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 4)
-    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-  else
-    grey = image;
-  if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
+  const cv::Mat grey = toGrey8(image);
 
   if (spec.type == BoardType::Chessboard) {
     const cv::Size grid = spec.innerCorners();

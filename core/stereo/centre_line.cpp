@@ -5,6 +5,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "detector/image_io.h"
+
 namespace fj::core {
 namespace {
 
@@ -78,14 +80,7 @@ std::optional<Edge> strongestEdge(const std::vector<float>& profile, double u0, 
 CentreLineMeasurer::CentreLineMeasurer(const cv::Mat& image, const DetectionResult& detection)
     : detection_(detection) {
   if (image.empty() || image.depth() != CV_8U) return;
-  cv::Mat grey;
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 4)
-    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-  else
-    grey = image;
-  grey.convertTo(grey_, CV_32F);
+  toGrey8(image).convertTo(grey_, CV_32F);
   cv::GaussianBlur(grey_, grey_, cv::Size(0, 0), 1.0);
 }
 

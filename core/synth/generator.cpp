@@ -13,13 +13,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Independent random streams of one frame, so that e.g. switching motion blur on does not change
-// the hand or the table of that frame.
-enum Stream : std::uint64_t { kHand = 1, kPlace = 2, kTable = 3, kExtras = 4, kNoise = 5 };
-std::uint64_t streamId(std::int64_t index, Stream s) {
-  return static_cast<std::uint64_t>(index + 1) * 16u + s;
-}
-
 TableKind chooseTable(TableChoice c, Rng& rng) {
   const bool dark = rng.bernoulli(0.5);
   switch (c) {
@@ -138,20 +131,20 @@ SynthGenerator::SynthGenerator(const SynthOptions& options) : options_(options) 
 SynthFrame SynthGenerator::frame(int index) const {
   const SynthOptions& o = options_;
   const CameraRays& rays = *rays_;
-  Rng hand_rng(o.seed, streamId(index, kHand));
+  Rng hand_rng(o.seed, streamId(index, RngStream::Hand));
   const HandModel hand = sampleHand(hand_rng, o.hand);
-  Rng extras(o.seed, streamId(index, kExtras));
+  Rng extras(o.seed, streamId(index, RngStream::Extras));
   const bool partial = extras.bernoulli(o.partial_probability);
   const bool blur = extras.bernoulli(o.motion_blur_probability);
   const double blur_px =
       extras.uniform(o.motion_blur_min_px, o.motion_blur_max_px) * o.image_size.width / 1024.0;
   const double blur_angle = extras.uniform(0.0, kPi);
-  Rng place_rng(o.seed, streamId(index, kPlace));
+  Rng place_rng(o.seed, streamId(index, RngStream::Place));
   const HandPose pose = placeHand(place_rng, hand, {&rays}, partial);
-  Rng table_rng(o.seed, streamId(index, kTable));
+  Rng table_rng(o.seed, streamId(index, RngStream::Table));
   const TableKind kind = chooseTable(o.table, table_rng);
   const TableScene table = tableFor(table_rng, kind, rays);
-  Rng noise_rng(o.seed, streamId(index, kNoise));
+  Rng noise_rng(o.seed, streamId(index, RngStream::Noise));
   const std::uint64_t n1 = noise_rng.next64(), n2 = noise_rng.next64();
 
   const double cell = kFieldCellPerPixel * pixelFootprintMm(rays.camera);
@@ -195,11 +188,11 @@ StillSequence::StillSequence(const SynthOptions& options, int hand_index, double
   s->options = options;
   s->hand_index = hand_index;
   s->rays = CameraRays::build(options.effectiveCamera());
-  Rng hand_rng(options.seed, streamId(hand_index, kHand));
+  Rng hand_rng(options.seed, streamId(hand_index, RngStream::Hand));
   s->hand = sampleHand(hand_rng, options.hand);
-  Rng place_rng(options.seed, streamId(hand_index, kPlace));
+  Rng place_rng(options.seed, streamId(hand_index, RngStream::Place));
   s->pose = placeHand(place_rng, s->hand, {&s->rays}, false);
-  Rng table_rng(options.seed, streamId(hand_index, kTable));
+  Rng table_rng(options.seed, streamId(hand_index, RngStream::Table));
   s->table = tableFor(table_rng, chooseTable(options.table, table_rng), s->rays);
   s->field = visibleHeightField(s->hand, s->pose, {&s->rays},
                                 kFieldCellPerPixel * pixelFootprintMm(s->rays.camera));
@@ -209,7 +202,7 @@ StillSequence::StillSequence(const SynthOptions& options, int hand_index, double
   s->light = lightField(s->table, s->rays);
   s->background_clean = lit(s->albedo, s->light);
   s->tremor = Tremor(options.seed + static_cast<std::uint64_t>(hand_index), tremor_mm);
-  Rng noise_rng(options.seed, streamId(hand_index, kNoise));
+  Rng noise_rng(options.seed, streamId(hand_index, RngStream::Noise));
   background_ = finishImage(s->background_clean, options.noise_sigma, noise_rng.next64());
   scene_ = s;
 }
@@ -218,8 +211,8 @@ SynthFrame StillSequence::frame(int index) const {
   const Scene& s = *scene_;
   const double t = index / fps_;
   const HandPose pose = s.tremor.apply(s.pose, t);
-  Rng noise_rng(seed_,
-                streamId(static_cast<std::int64_t>(s.hand_index) * 1000003 + index + 7, kNoise));
+  Rng noise_rng(seed_, streamId(static_cast<std::int64_t>(s.hand_index) * 1000003 + index + 7,
+                                RngStream::Noise));
   const std::uint64_t n1 = noise_rng.next64(), n2 = noise_rng.next64();
   return assemble(s.hand, pose, s.rays, s.field, s.shadow, s.table, s.albedo, s.light,
                   s.options.supersampling, cv::Mat(), s.options.noise_sigma, n1, nullptr, n2);

@@ -58,4 +58,20 @@ class Rng {
   std::mt19937 engine_;
 };
 
+// The independent random streams of one generated frame (or stereo pair, or board view), so that
+// e.g. switching motion blur on does not change the hand or the table of that frame.
+enum class RngStream : std::uint64_t {
+  Hand = 1,
+  Place = 2,
+  Table = 3,
+  Extras = 4,
+  Noise = 5,
+  Board = 9
+};
+
+// Stream id of `stream` for frame `index` (fits 16 streams per frame).
+inline std::uint64_t streamId(std::int64_t index, RngStream stream) {
+  return static_cast<std::uint64_t>(index + 1) * 16u + static_cast<std::uint64_t>(stream);
+}
+
 }  // namespace fj::core

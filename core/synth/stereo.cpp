@@ -17,10 +17,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::uint64_t streamOf(std::int64_t index, std::uint64_t s) {
-  return static_cast<std::uint64_t>(index + 1) * 16u + s;
-}
-
 // A board pattern: grey level (0..1 reflectance) at board coordinates (mm).
 struct Pattern {
   BoardKind kind = BoardKind::Chessboard;
@@ -186,7 +182,7 @@ StereoFrame StereoGenerator::render(const HandModel& hand, const HandPose& pose,
                      s.table.ao_strength, s.table.penumbra_mm);
   ShadingOptions shading = s.table.shading;
   shading.supersampling = options_.supersampling;
-  Rng noise(options_.seed, streamOf(noise_index, 5));
+  Rng noise(options_.seed, streamId(noise_index, RngStream::Noise));
   StereoFrame f;
   const HandLayer ll = renderHand(field, shadow, s.left, pose, shading);
   f.left =
@@ -209,17 +205,17 @@ StereoFrame StereoGenerator::render(const HandModel& hand, const HandPose& pose,
 }
 
 StereoFrame StereoGenerator::pair(int index) const {
-  Rng hand_rng(options_.seed, streamOf(index, 1));
+  Rng hand_rng(options_.seed, streamId(index, RngStream::Hand));
   const HandModel hand = sampleHand(hand_rng, options_.hand);
-  Rng place_rng(options_.seed, streamOf(index, 2));
+  Rng place_rng(options_.seed, streamId(index, RngStream::Place));
   const HandPose pose = placeHand(place_rng, hand, {&scene_->left, &scene_->right}, false);
   return render(hand, pose, index);
 }
 
 StereoFrame StereoGenerator::stillPair(int index, double fps) const {
-  Rng hand_rng(options_.seed, streamOf(0, 1));
+  Rng hand_rng(options_.seed, streamId(0, RngStream::Hand));
   const HandModel hand = sampleHand(hand_rng, options_.hand);
-  Rng place_rng(options_.seed, streamOf(0, 2));
+  Rng place_rng(options_.seed, streamId(0, RngStream::Place));
   HandPose pose = placeHand(place_rng, hand, {&scene_->left, &scene_->right}, false);
   // Sub-millimetre tremor, smooth in time.
   const double t = index / fps;
@@ -247,7 +243,7 @@ BoardView StereoGenerator::board(int index, BoardKind kind) const {
     pattern = chessboardPattern();
   }
   const Scene& s = *scene_;
-  Rng rng(options_.seed, streamOf(index, 9));
+  Rng rng(options_.seed, streamId(index, RngStream::Board));
   BoardView view;
   view.kind = kind;
   const std::array<Eigen::Vector2d, 4> outline = {

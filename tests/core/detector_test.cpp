@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detector/detector.h"
+#include "detector/image_io.h"
 #include "synthetic_hand.h"
 
 namespace fj::core {
@@ -133,6 +134,23 @@ TEST(Detector, GreyAndBgraFramesAreAccepted) {
   Detector det;
   EXPECT_NE(det.detect(grey).status, Status::Error);
   EXPECT_EQ(det.detect(bgra).status, Status::Detected);
+}
+
+TEST(ImageIo, ToGrey8KeepsGreyAndConvertsColourAnd16Bit) {
+  const cv::Mat grey(40, 40, CV_8UC1, cv::Scalar(77));
+  EXPECT_EQ(toGrey8(grey).data, grey.data);  // no copy
+  const cv::Mat bgr(40, 40, CV_8UC3, cv::Scalar(10, 200, 60));
+  cv::Mat expected;
+  cv::cvtColor(bgr, expected, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::countNonZero(toGrey8(bgr) != expected), 0);
+  cv::Mat bgra;
+  cv::cvtColor(bgr, bgra, cv::COLOR_BGR2BGRA);
+  EXPECT_EQ(cv::countNonZero(toGrey8(bgra) != expected), 0);
+  // 16-bit keeps its scale: full range maps to full range instead of saturating.
+  const cv::Mat wide(40, 40, CV_16UC1, cv::Scalar(257 * 200));
+  const cv::Mat g = toGrey8(wide);
+  ASSERT_EQ(g.type(), CV_8UC1);
+  EXPECT_EQ(g.at<unsigned char>(5, 5), 200);
 }
 
 TEST(Detector, TraceHoldsEveryStage) {
