@@ -1,5 +1,6 @@
 #include "geometry/stereo_calibration.h"
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <opencv2/core/persistence.hpp>
 #include <vector>
@@ -88,13 +89,41 @@ std::optional<double> readOptionalReal(const cv::FileStorage& fs, const std::str
   return v;
 }
 
+RigidTransformIssue rotationIssue(const Eigen::Matrix3d& R) {
+  RigidTransformIssue issue;
+  const double err = orthonormalityError(R);
+  if (err > kRigidRotationTolerance) {
+    issue.kind = RigidTransformIssue::Kind::NotOrthonormal;
+    issue.value = err;
+  } else if (R.determinant() <= 0.0) {
+    issue.kind = RigidTransformIssue::Kind::Reflection;
+    issue.value = R.determinant();
+  }
+  return issue;
+}
+
+// The message of checkRotation and checkRigidTransform.
+[[noreturn]] void failIssue(const RigidTransformIssue& issue, const std::string& subject,
+                            const std::string& key) {
+  switch (issue.kind) {
+    case RigidTransformIssue::Kind::NonFinite:
+      fail(subject, key, "contains a non-finite number");
+    case RigidTransformIssue::Kind::BottomRow:
+      fail(subject, key, "bottom row must be [0 0 0 1]");
+    case RigidTransformIssue::Kind::NotOrthonormal:
+      fail(subject, key,
+           "rotation is not orthonormal (largest |R^T R - I| entry " + num(issue.value) + ")");
+    case RigidTransformIssue::Kind::Reflection:
+    case RigidTransformIssue::Kind::None:
+      break;
+  }
+  fail(subject, key, "rotation has determinant " + num(issue.value) + " (a reflection)");
+}
+
 void checkRotation(const Eigen::Matrix3d& R, const std::string& subject, const std::string& key) {
   if (!R.allFinite()) fail(subject, key, "contains a non-finite number");
-  const double err = orthonormalityError(R);
-  if (err > 1e-6)
-    fail(subject, key, "rotation is not orthonormal (largest |R^T R - I| entry " + num(err) + ")");
-  if (R.determinant() <= 0.0)
-    fail(subject, key, "rotation has determinant " + num(R.determinant()) + " (a reflection)");
+  const RigidTransformIssue issue = rotationIssue(R);
+  if (!issue.ok()) failIssue(issue, subject, key);
 }
 
 PinholeCamera readCamera(const cv::FileStorage& fs, const std::string& subject,
@@ -133,12 +162,42 @@ void writeCamera(cv::FileStorage& fs, const PinholeCamera& cam, const std::strin
 
 }  // namespace
 
+RigidTransformIssue rigidTransformIssue(const Eigen::Matrix4d& T) {
+  RigidTransformIssue issue;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      if (!std::isfinite(T(r, c))) {
+        issue.kind = RigidTransformIssue::Kind::NonFinite;
+        issue.row = r;
+        issue.col = c;
+        return issue;
+      }
+  for (int c = 0; c < 4; ++c)
+    if (T(3, c) != (c == 3 ? 1.0 : 0.0)) {
+      issue.kind = RigidTransformIssue::Kind::BottomRow;
+      issue.row = 3;
+      issue.col = c;
+      return issue;
+    }
+  return rotationIssue(T.topLeftCorner<3, 3>());
+}
+
 void checkRigidTransform(const Eigen::Matrix4d& T, const std::string& subject,
                          const std::string& key) {
-  if (!T.allFinite()) fail(subject, key, "contains a non-finite number");
-  if (T(3, 0) != 0.0 || T(3, 1) != 0.0 || T(3, 2) != 0.0 || T(3, 3) != 1.0)
-    fail(subject, key, "bottom row must be [0 0 0 1]");
-  checkRotation(T.topLeftCorner<3, 3>(), subject, key);
+  const RigidTransformIssue issue = rigidTransformIssue(T);
+  if (!issue.ok()) failIssue(issue, subject, key);
+}
+
+std::optional<Eigen::Matrix4d> nearestRigidTransform(const Eigen::Matrix4d& T, double max_error) {
+  if (!T.allFinite()) return std::nullopt;
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+  if (orthonormalityError(R) > max_error || R.determinant() <= 0.0) return std::nullopt;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix4d out = Eigen::Matrix4d::Identity();
+  // det R > 0 and R close to a rotation: U V^T is a rotation (no sign flip needed).
+  out.topLeftCorner<3, 3>() = svd.matrixU() * svd.matrixV().transpose();
+  out.topRightCorner<3, 1>() = T.topRightCorner<3, 1>();
+  return out;
 }
 
 StereoCalibration StereoCalibration::fromCameras(const PinholeCamera& left,

@@ -78,8 +78,30 @@ struct StereoCalibration {
   static StereoCalibration load(const std::filesystem::path& path);
 };
 
+// What makes a 4x4 matrix fail as a rigid transform, for callers that word the message
+// themselves (the GUI names the cell). Checked in this order: finite entries, bottom row
+// [0 0 0 1] (exactly), rotation block orthonormal within kRigidRotationTolerance (largest
+// |R^T R - I| entry), determinant +1 (not a reflection).
+inline constexpr double kRigidRotationTolerance = 1e-6;
+struct RigidTransformIssue {
+  enum class Kind { None, NonFinite, BottomRow, NotOrthonormal, Reflection };
+  Kind kind = Kind::None;
+  int row = -1, col = -1;  // NonFinite, BottomRow: the first offending entry (row-major)
+  double value = 0.0;      // NotOrthonormal: the largest |R^T R - I| entry; Reflection: det R
+  bool ok() const { return kind == Kind::None; }
+};
+RigidTransformIssue rigidTransformIssue(const Eigen::Matrix4d& T);
+
 // Checks a 4x4 rigid transform; throws Error(InvalidCalibration, subject, "key '<key>': why").
 void checkRigidTransform(const Eigen::Matrix4d& T, const std::string& subject,
                          const std::string& key);
+
+// The rigid transform nearest to T for values typed or printed with few digits: the rotation
+// block replaced by the nearest rotation (SVD, Frobenius norm), the translation kept, the bottom
+// row [0 0 0 1]. Nothing when T has a non-finite entry or its rotation block is not nearly a
+// rotation (largest |R^T R - I| entry above `max_error`, or determinant <= 0): such a matrix is a
+// mistake to be fixed, not rounding to be removed.
+std::optional<Eigen::Matrix4d> nearestRigidTransform(const Eigen::Matrix4d& T,
+                                                     double max_error = 1e-2);
 
 }  // namespace fj::core

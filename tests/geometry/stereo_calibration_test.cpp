@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
+
 #include <unistd.h>
 #include <filesystem>
 #include <functional>
@@ -192,6 +195,73 @@ TEST(StereoCalibration, TextThatIsNoCalibrationIsRefused) {
       EXPECT_EQ(e.subject(), "x.yaml");
     }
   }
+}
+
+TEST(RigidTransform, IssueNamesTheFirstProblem) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  T.topRightCorner<3, 1>() = Eigen::Vector3d(-350.0, 120.5, 40.0);
+  EXPECT_TRUE(rigidTransformIssue(T).ok());
+  EXPECT_NO_THROW(checkRigidTransform(T, "s", "k"));
+
+  Eigen::Matrix4d bad = T;
+  bad(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  RigidTransformIssue issue = rigidTransformIssue(bad);
+  EXPECT_EQ(issue.kind, RigidTransformIssue::Kind::NonFinite);
+  EXPECT_EQ(issue.row, 1);
+  EXPECT_EQ(issue.col, 2);
+
+  bad = T;
+  bad(3, 1) = 0.5;
+  issue = rigidTransformIssue(bad);
+  EXPECT_EQ(issue.kind, RigidTransformIssue::Kind::BottomRow);
+  EXPECT_EQ(issue.col, 1);
+
+  bad = T;
+  bad(0, 0) += 1e-3;
+  issue = rigidTransformIssue(bad);
+  EXPECT_EQ(issue.kind, RigidTransformIssue::Kind::NotOrthonormal);
+  EXPECT_GT(issue.value, 1e-4);
+
+  bad = T;
+  bad.row(2).head<3>() *= -1.0;  // a mirrored axis
+  issue = rigidTransformIssue(bad);
+  EXPECT_EQ(issue.kind, RigidTransformIssue::Kind::Reflection);
+  EXPECT_NEAR(issue.value, -1.0, 1e-9);
+  try {
+    checkRigidTransform(bad, "robot.txt", "table_to_robot");
+    ADD_FAILURE() << "a reflection was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("table_to_robot"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("reflection"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RigidTransform, NearestRemovesRoundingButNotMistakes) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -1, 0.2).normalized()).matrix();
+  T.topRightCorner<3, 1>() = Eigen::Vector3d(10.0, -20.0, 30.0);
+  Eigen::Matrix4d rounded = T;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) rounded(r, c) = std::round(T(r, c) * 1e4) / 1e4;  // 4 digits
+  ASSERT_EQ(rigidTransformIssue(rounded).kind, RigidTransformIssue::Kind::NotOrthonormal);
+  const auto fixed = nearestRigidTransform(rounded);
+  ASSERT_TRUE(fixed.has_value());
+  EXPECT_TRUE(rigidTransformIssue(*fixed).ok());
+  EXPECT_LT((*fixed - T).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_EQ(Eigen::Vector3d(fixed->topRightCorner<3, 1>()),
+            Eigen::Vector3d(T.topRightCorner<3, 1>()));
+
+  Eigen::Matrix4d scaled = T;
+  scaled.topLeftCorner<3, 3>() *= 1.5;
+  EXPECT_FALSE(nearestRigidTransform(scaled).has_value());
+  Eigen::Matrix4d mirrored = T;
+  mirrored.col(0).head<3>() *= -1.0;
+  EXPECT_FALSE(nearestRigidTransform(mirrored).has_value());
+  Eigen::Matrix4d nan = T;
+  nan(0, 3) = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(nearestRigidTransform(nan).has_value());
 }
 
 }  // namespace
