@@ -142,39 +142,70 @@ Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
   const std::string text = readFile(path);
   const std::string subject = path.string();
   Eigen::Matrix4d T;
-  // OpenCV storage (a calibration file, or any file with a 4x4 matrix under a known key).
+  // OpenCV storage (a calibration file, or any file with a 4x4 matrix under a known key), or JSON
+  // such as detect-stereo's and the exported targets' "table_to_robot": [[...], ...].
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
   const bool storage = text.rfind("%YAML", 0) == 0 ||
                        text.find("<opencv_storage>") != std::string::npos ||
                        text.find("!!opencv-matrix") != std::string::npos ||
-                       text.find("\"type_id\"") != std::string::npos;
+                       (first != std::string::npos && text[first] == '{');
   if (storage) {
     cv::FileStorage fs;
     try {
       fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     } catch (const cv::Exception& e) {
       throw Error(ErrorCode::InvalidCalibration, subject,
-                  std::string("not a readable OpenCV storage file: ") + e.err);
+                  std::string("not a readable OpenCV storage or JSON file: ") + e.err);
     }
-    cv::Mat m;
+    if (!fs.isOpened())
+      throw Error(ErrorCode::InvalidCalibration, subject,
+                  "not a readable OpenCV storage or JSON file");
+    cv::FileNode node;
     std::string key;
     for (const char* k : {"table_to_robot", "transform"}) {
-      const cv::FileNode node = fs[k];
+      node = fs[k];
       if (node.empty() || node.isNone()) continue;
-      try {
-        node >> m;
-      } catch (const cv::Exception&) {
-        m.release();
-      }
       key = k;
       break;
     }
     if (key.empty())
       throw Error(ErrorCode::InvalidCalibration, subject,
                   "has no 'table_to_robot' or 'transform' matrix");
-    if (m.rows != 4 || m.cols != 4 || m.channels() != 1) fail(subject, key, "must be a 4x4 matrix");
-    m.convertTo(m, CV_64F);
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) T(r, c) = m.at<double>(r, c);
+    if (node.isSeq()) {
+      // Four rows of four numbers, or 16 numbers row by row.
+      std::vector<double> values;
+      for (const cv::FileNode& item : node) {
+        if (item.isSeq()) {
+          if (item.size() != 4) fail(subject, key, "every row must have 4 numbers");
+          for (const cv::FileNode& v : item) {
+            if (!v.isReal() && !v.isInt())
+              fail(subject, key, "contains an entry that is not a number");
+            values.push_back(static_cast<double>(v));
+          }
+        } else if (item.isReal() || item.isInt()) {
+          values.push_back(static_cast<double>(item));
+        } else {
+          fail(subject, key, "contains an entry that is not a number");
+        }
+      }
+      if (values.size() != 16)
+        fail(subject, key,
+             "a 4x4 transform needs 16 numbers (row by row), found " +
+                 std::to_string(values.size()));
+      for (int i = 0; i < 16; ++i) T(i / 4, i % 4) = values[static_cast<std::size_t>(i)];
+    } else {
+      cv::Mat m;
+      try {
+        node >> m;
+      } catch (const cv::Exception&) {
+        m.release();
+      }
+      if (m.rows != 4 || m.cols != 4 || m.channels() != 1)
+        fail(subject, key, "must be a 4x4 matrix");
+      m.convertTo(m, CV_64F);
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) T(r, c) = m.at<double>(r, c);
+    }
     checkRigidTransform(T, subject, key);
     return T;
   }

@@ -51,7 +51,9 @@ StereoCalibration loadRosCameraInfoPair(const std::filesystem::path& left,
 // A 4x4 rigid transform (e.g. the robot's table_to_robot from a hand-eye calibration), mm. Accepted
 // forms: 16 numbers row by row, separated by blanks, commas, semicolons, brackets or newlines
 // ('#' starts a comment); or an OpenCV YAML/XML/JSON file with a 4x4 matrix under the key
-// `table_to_robot` (so a calibration file also works) or `transform`. Throws
+// `table_to_robot` (so a calibration file also works) or `transform`, either an !!opencv-matrix or
+// a list of four rows of four numbers (or of 16 numbers), so the JSON of detect-stereo and of the
+// exported targets works too. Throws
 // Error(FileNotFound / FileUnreadable) or Error(InvalidCalibration, path, why) for another count of
 // numbers or a transform that is not rigid (checkRigidTransform).
 Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path);

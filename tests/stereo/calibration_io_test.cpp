@@ -161,6 +161,30 @@ TEST(CalibrationFiles, ReadsRigidTransformsInTheirForms) {
   c.save(dir / "calib.yaml");  // the table_to_robot of a calibration file
   EXPECT_EQ(loadRigidTransform(dir / "calib.yaml"), c.table_to_robot);
 
+  // JSON with a plain list of rows, as detect-stereo and the exported targets write it.
+  writeFileAtomically(dir / "targets.json",
+                      "{\"format\": \"fingerjoint_scan_targets\", \"table_to_robot\": [[0, 1, 0, "
+                      "-350.5], [-1, 0, 0, 120], [0, 0, 1, 40], [0, 0, 0, 1]]}\n");
+  const Eigen::Matrix4d j = loadRigidTransform(dir / "targets.json");
+  EXPECT_EQ(j(0, 1), 1.0);
+  EXPECT_EQ(j(1, 0), -1.0);
+  EXPECT_EQ(j(0, 3), -350.5);
+  writeFileAtomically(dir / "flat.yaml",
+                      "%YAML:1.0\n---\ntransform: [1, 0, 0, 5, 0, 1, 0, 6, 0, "
+                      "0, 1, 7, 0, 0, 0, 1]\n");
+  EXPECT_EQ(loadRigidTransform(dir / "flat.yaml")(1, 3), 6.0);
+  writeFileAtomically(
+      dir / "ragged.json",
+      "{\"table_to_robot\": [[1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}");
+  EXPECT_NE(errorOf([&] { loadRigidTransform(dir / "ragged.json"); }).find("4 numbers"),
+            std::string::npos);
+  writeFileAtomically(dir / "nokey.json", "{\"rotation\": [1, 0, 0]}");
+  EXPECT_NE(errorOf([&] { loadRigidTransform(dir / "nokey.json"); }).find("table_to_robot"),
+            std::string::npos);
+  writeFileAtomically(dir / "broken.json", "{\"table_to_robot\": [[1, 0, 0, 0], [0, 1");
+  EXPECT_NE(errorOf([&] { loadRigidTransform(dir / "broken.json"); }).find("broken.json"),
+            std::string::npos);
+
   writeFileAtomically(dir / "short.txt", "1 0 0 0\n0 1 0 0\n0 0 1 0\n");
   EXPECT_NE(errorOf([&] { loadRigidTransform(dir / "short.txt"); }).find("16 numbers"),
             std::string::npos);
