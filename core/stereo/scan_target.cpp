@@ -96,6 +96,13 @@ std::vector<ScanTarget> computeTargets(const std::vector<StereoJoint>& joints,
   return targets;
 }
 
+void setTableToRobot(StereoResult& result, const Eigen::Matrix4d& table_to_robot) {
+  for (StereoJoint& j : result.joints)
+    j.robot_mm =
+        table_to_robot.topLeftCorner<3, 3>() * j.table_mm + table_to_robot.topRightCorner<3, 1>();
+  for (ScanTarget& t : result.targets) t.probe_to_robot = table_to_robot * t.probe_to_table;
+}
+
 std::array<Eigen::Vector3d, 4> probeFootprint(const ScanTarget& target,
                                               const TargetOptions& options) {
   const Eigen::Vector3d c = target.probe_to_table.block<3, 1>(0, 3);

@@ -39,6 +39,11 @@ std::vector<ScanTarget> computeTargets(const std::vector<StereoJoint>& joints,
                                        const std::array<double, kFingerCount>& radii_mm,
                                        const Eigen::Matrix4d& table_to_robot);
 
+// Re-expresses `result` in another robot base frame (a new hand-eye calibration): every joint's
+// robot_mm and every target's probe_to_robot from their table-frame values and `table_to_robot`
+// (table mm -> robot base mm). Everything in the table and camera frames stays as it is.
+void setTableToRobot(StereoResult& result, const Eigen::Matrix4d& table_to_robot);
+
 // The four corners of the probe footprint of a target on the skin (probe frame x = +-length/2,
 // y = +-width/2, z = 0), table mm, in order around the rectangle.
 std::array<Eigen::Vector3d, 4> probeFootprint(const ScanTarget& target,

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "detector/errors.h"
 #include "stability/stability_monitor.h"
+#include "stereo/scan_target.h"
 #include "stereo/stereo_json.h"
 #include "test_scenes.h"
 
@@ -56,6 +59,31 @@ TEST(StereoDetector, TriangulatesExactDetectionsInAllFrames) {
       test::detectionOf(fx.joints, fx.rig.left), test::detectionOf(fx.joints, fx.rig.right), false);
   for (std::size_t i = 0; i < raw.joints.size(); ++i)
     EXPECT_LT((raw.joints[i].table_mm - fx.joints[i]).norm(), 1e-3);
+}
+
+TEST(StereoDetector, ANewRobotFrameGivesWhatADetectorWithItGives) {
+  Fixture fx;
+  StereoCalibration moved = fx.rig;
+  moved.table_to_robot.setIdentity();
+  moved.table_to_robot.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitZ()).matrix();
+  moved.table_to_robot.topRightCorner<3, 1>() = Eigen::Vector3d(-420.0, 35.0, -60.0);
+  const StereoDetector with_moved{moved};
+  const StereoResult want = with_moved.triangulateDetections(fx.left(), fx.right(), true);
+  StereoResult r = fx.stereo.triangulateDetections(fx.left(), fx.right(), true);
+  ASSERT_GT(r.usableTargetCount(), 0);
+  ASSERT_GT((r.joints[5].robot_mm - want.joints[5].robot_mm).norm(), 10.0);
+  setTableToRobot(r, moved.table_to_robot);
+  ASSERT_EQ(r.joints.size(), want.joints.size());
+  for (std::size_t i = 0; i < r.joints.size(); ++i) {
+    EXPECT_LT((r.joints[i].robot_mm - want.joints[i].robot_mm).norm(), 1e-9) << r.joints[i].name();
+    EXPECT_EQ(r.joints[i].table_mm, want.joints[i].table_mm);
+  }
+  ASSERT_EQ(r.targets.size(), want.targets.size());
+  for (std::size_t i = 0; i < r.targets.size(); ++i)
+    EXPECT_LT((r.targets[i].probe_to_robot - want.targets[i].probe_to_robot).cwiseAbs().maxCoeff(),
+              1e-9)
+        << r.targets[i].name();
 }
 
 TEST(StereoDetector, MarksJointsWithLargeErrorsUnusable) {
