@@ -27,6 +27,18 @@ std::string_view toString(GuidanceState s) {
   return "no_hand";
 }
 
+std::string_view toString(JointStability s) {
+  switch (s) {
+    case JointStability::Unmeasured:
+      return "unmeasured";
+    case JointStability::Settling:
+      return "settling";
+    case JointStability::Stable:
+      return "stable";
+  }
+  return "unmeasured";
+}
+
 void StabilityOptions::check() const {
   auto bad = [](const char* field, const char* why) {
     throw Error(ErrorCode::InvalidOptions, field, why);
@@ -152,6 +164,10 @@ StabilityUpdate StabilityMonitor::update(const DetectionResult& r, double t_s,
     if (!std::isfinite(u.motion)) u.motion = 0.0;
   } else {
     accumulate();
+    // A joint first measured during the hold is compared from now on against where it appeared.
+    for (std::size_t i = 0; i < current.points.size(); ++i)
+      if (measured(current.points[i]) && !measured(reference_.points[i]))
+        reference_.points[i] = current.points[i];
     ++frames_;
     state_ = state_ == GuidanceState::Stable ? GuidanceState::Stable : GuidanceState::HoldingStill;
   }
@@ -172,6 +188,12 @@ StabilityUpdate StabilityMonitor::update(const DetectionResult& r, double t_s,
                                                          std::numeric_limits<float>::quiet_NaN()));
   }
   u.state = state_;
+  u.joints.reserve(current.points.size());
+  for (std::size_t i = 0; i < current.points.size(); ++i)
+    u.joints.push_back(!measured(current.points[i]) ? JointStability::Unmeasured
+                       : state_ == GuidanceState::Stable && counts_[i] >= options_.min_frames
+                           ? JointStability::Stable
+                           : JointStability::Settling);
   return finish(u);
 }
 

@@ -37,11 +37,26 @@ struct StabilityOptions {
   void check() const;
 };
 
+// The state of one compared joint (one slot of the JointSet) in one frame. A joint is only as
+// settled as the hand: it is Stable when the hand is, and when its own position was measured in
+// enough frames of the hold (a joint a stereo pair measures only now and then keeps settling,
+// since its average rests on few frames).
+enum class JointStability {
+  Unmeasured,  // not measured in this frame (a NaN slot; stereo: the joint is not usable)
+  Settling,    // measured; the hand is still not held for the hold time, or this joint was measured
+               // in fewer than min_frames frames of the hold
+  Stable       // measured; the hand is stable and this joint was measured in at least min_frames
+               // frames of the hold
+};
+
+std::string_view toString(JointStability s);
+
 // The joints compared between frames: tip, PIP and MCP of each finger (and DIP where present), in
 // image px (z = 0) or in mm (3D). A 3D set has a fixed slot per joint and NaN in the slots of
 // joints not measured in that frame (which joints a stereo pair measures varies from frame to
 // frame with a still hand): two sets are compared on the joints both measured, and they must
-// share at least half of the current set's joints, else the hand counts as moved.
+// share at least half of the current set's joints, else the hand counts as moved. A joint first
+// measured during a hold is compared from then on against the position it appeared at.
 struct JointSet {
   std::vector<cv::Point3f> points;
   bool three_d = false;
@@ -62,6 +77,9 @@ struct StabilityUpdate {
   bool lost_stable = false;    // this frame ended a stable period (moved, left, rejected)
   JointSet stable_joints;      // the averaged joint set, set when became_stable (each slot over
                                // the frames that measured it; NaN if none did)
+  // One state per slot of this frame's compared joint set (stereo: stereoJointIds() order); empty
+  // when the frame was not compared (no hand, wrong hand, partly outside, rejected, no joints).
+  std::vector<JointStability> joints;
 };
 
 class StabilityMonitor {

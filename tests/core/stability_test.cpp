@@ -1,6 +1,8 @@
 // The stability monitor on scripted detection streams.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "detector/errors.h"
 #include "stability/stability_monitor.h"
 
@@ -137,6 +139,68 @@ TEST(Stability, ThreeDJointsUseTheMillimetreTolerance) {
   JointSet none;
   none.three_d = true;
   EXPECT_EQ(m.update(hand(), 0.3, &none).state, GuidanceState::Moving);  // valid in one image only
+}
+
+TEST(Stability, EachThreeDJointSettlesOnItsOwnFrames) {
+  StabilityMonitor m(opts());  // hold 1 s, 5 frames
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  JointSet all;
+  all.three_d = true;
+  all.points = {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}};
+  JointSet gap = all;  // the third joint is measured in every other frame only
+  gap.points[2] = {kNaN, kNaN, kNaN};
+  StabilityUpdate u;
+  for (int i = 0; i <= 12; ++i) {
+    u = m.update(hand(), 0.1 * i, i % 2 ? &gap : &all);
+    ASSERT_EQ(u.joints.size(), 3u);
+    if (u.state != GuidanceState::Stable) {
+      EXPECT_EQ(u.joints[0], JointStability::Settling) << "frame " << i;
+      EXPECT_EQ(u.joints[2], i % 2 ? JointStability::Unmeasured : JointStability::Settling);
+    }
+  }
+  // Stable since frame 10; the third joint was measured in frames 0, 2, ..., 12: 7 >= 5.
+  ASSERT_EQ(u.state, GuidanceState::Stable);
+  EXPECT_EQ(u.joints[0], JointStability::Stable);
+  EXPECT_EQ(u.joints[1], JointStability::Stable);
+  EXPECT_EQ(u.joints[2], JointStability::Stable);
+  EXPECT_EQ(toString(u.joints[2]), "stable");
+
+  // A fresh hold in which the third joint appears late: the hand becomes stable, that joint
+  // keeps settling until it has its own five frames.
+  m.reset();
+  int stable_frame = -1;
+  for (int i = 0; i <= 16; ++i) {
+    u = m.update(hand(), 10.0 + 0.1 * i, i < 9 ? &gap : &all);
+    if (u.became_stable) stable_frame = i;
+    if (u.state == GuidanceState::Stable) {
+      EXPECT_EQ(u.joints[0], JointStability::Stable);
+      const int measured = i < 9 ? 0 : i - 8;
+      EXPECT_EQ(u.joints[2], i < 9          ? JointStability::Unmeasured
+                             : measured < 5 ? JointStability::Settling
+                                            : JointStability::Stable)
+          << "frame " << i;
+    }
+  }
+  EXPECT_EQ(stable_frame, 10);
+  EXPECT_EQ(u.joints[2], JointStability::Stable);
+  // The late joint is held to where it appeared: moving it alone ends the stable period.
+  JointSet late_moved = all;
+  late_moved.points[2].y += 5.f;
+  u = m.update(hand(), 11.7, &late_moved);
+  EXPECT_TRUE(u.lost_stable);
+  EXPECT_EQ(u.state, GuidanceState::Moving);
+  m.reset();
+  for (int i = 0; i <= 12; ++i) u = m.update(hand(), 15.0 + 0.1 * i, &all);
+  ASSERT_EQ(u.state, GuidanceState::Stable);
+
+  // Movement starts a new hold: every joint settles again; no hand: no joint states.
+  JointSet moved = all;
+  moved.points[0].x += 10.f;
+  u = m.update(hand(), 20.0, &moved);
+  EXPECT_EQ(u.state, GuidanceState::Moving);
+  EXPECT_EQ(u.joints[0], JointStability::Settling);
+  EXPECT_EQ(u.joints[2], JointStability::Settling);
+  EXPECT_TRUE(m.update(noHand(), 20.1).joints.empty());
 }
 
 TEST(Stability, InvalidOptionsNameTheField) {
