@@ -8,6 +8,7 @@
 
 #include "../ui/strict_main.h"
 #include "stereo/scan_target.h"
+#include "view3d/view3d_legend.h"
 #include "view3d/view3d_widget.h"
 
 #include <vtkCamera.h>
@@ -24,8 +25,13 @@ core::StereoCalibration rig() {
                                                 {-28.5, 0.0, 0.0}, {1.0, 0.0, 0.0});
   const auto right = core::PinholeCamera::lookAt(size, f, f, 511.5, 383.5, {}, {60.0, 0.0, 600.0},
                                                  {28.5, 0.0, 0.0}, {1.0, 0.0, 0.0});
-  Eigen::Matrix4d robot = Eigen::Matrix4d::Identity();
-  robot.topRightCorner<3, 1>() = Eigen::Vector3d(-350.0, 20.0, -45.0);
+  // The robot base beside the hand at table (85, 15, 0), turned by 90 degrees about z:
+  // X_robot = R (X_table - origin).
+  Eigen::Matrix4d robot;
+  robot << 0, 1, 0, -15.0,  //
+      -1, 0, 0, 85.0,       //
+      0, 0, 1, 0.0,         //
+      0, 0, 0, 1;
   return core::StereoCalibration::fromCameras(left, right, robot);
 }
 
@@ -52,6 +58,19 @@ core::StereoResult hand(bool with_targets) {
     r.targets = core::computeTargets(r.joints, radii, Eigen::Matrix4d::Identity());
   }
   return r;
+}
+
+// The stability monitor's states for hand(): the thumb and index held long enough, the others
+// still settling (the ring PIP is unusable, so unmeasured).
+std::vector<core::JointStability> stability() {
+  std::vector<core::JointStability> s;
+  for (const core::JointId& id : core::stereoJointIds())
+    s.push_back(id.finger == core::Finger::Ring && id.kind == core::JointKind::Pip
+                    ? core::JointStability::Unmeasured
+                : id.finger == core::Finger::Thumb || id.finger == core::Finger::Index
+                    ? core::JointStability::Stable
+                    : core::JointStability::Settling);
+  return s;
 }
 
 QColor colourOf(const std::array<double, 3>& c) {
@@ -89,7 +108,9 @@ class View3dWidgetTest : public QObject {
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     view.setCalibration(rig());
-    view.setResult(hand(false));
+    view.setResult(hand(false), stability());
+    QCOMPARE(view.scene().stableJointCount(), 7);  // thumb 3, index 4
+    QCOMPARE(view.scene().settlingJointCount(), 11);
     QCOMPARE(view.scene().usableJointCount(), 18);
     QCOMPARE(view.scene().unusableJointCount(), 1);
     const QImage image = view.grabFramebuffer();
@@ -102,8 +123,10 @@ class View3dWidgetTest : public QObject {
       QVERIFY(p);
       QVERIFY(view.rect().contains(p->toPoint()));
       const QColor seen = image.pixelColor((p.value() * dpr).toPoint());
-      const QColor want = colourOf(j.usable ? ui::Scene3dColours::kUsableJoint
-                                            : ui::Scene3dColours::kUnusableJoint);
+      const bool held = j.finger == core::Finger::Thumb || j.finger == core::Finger::Index;
+      const QColor want = colourOf(!j.usable ? ui::Scene3dColours::kUnusableJoint
+                                   : held    ? ui::Scene3dColours::kStableJoint
+                                             : ui::Scene3dColours::kSettlingJoint);
       QVERIFY2(near(seen, want, 40), qPrintable(QString::fromStdString(j.name()) + ": " +
                                                 text(seen) + " instead of " + text(want)));
       QCOMPARE(seen.alpha(), 255);  // opaque: Qt composites and grabs the alpha too
@@ -113,13 +136,100 @@ class View3dWidgetTest : public QObject {
     QVERIFY(gap);
     const QColor table = image.pixelColor((gap.value() * dpr).toPoint());
     QVERIFY2(near(table, colourOf(ui::Scene3dColours::kTable), 60), qPrintable(text(table)));
-    QVERIFY(!near(table, colourOf(ui::Scene3dColours::kUsableJoint), 60));
+    for (const auto& c : {ui::Scene3dColours::kStableJoint, ui::Scene3dColours::kSettlingJoint,
+                          ui::Scene3dColours::kUnusableJoint})
+      QVERIFY(!near(table, colourOf(c), 60));
+
+    // The hand becomes stable: every usable joint turns green at the next render.
+    std::vector<core::JointStability> all_stable = stability();
+    for (auto& s : all_stable)
+      if (s == core::JointStability::Settling) s = core::JointStability::Stable;
+    view.setResult(hand(false), all_stable);
+    QCOMPARE(view.scene().stableJointCount(), 18);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        near(
+            view.grabFramebuffer().pixelColor(
+                (*view.project(r.joint(core::Finger::Little, core::JointKind::Mcp)->table_mm) * dpr)
+                    .toPoint()),
+            colourOf(ui::Scene3dColours::kStableJoint), 40),
+        2000);
+
+    // Without stability (a frame the monitor did not compare) usable joints count as settling.
+    view.setResult(hand(false));
+    QCOMPARE(view.scene().stableJointCount(), 0);
+    QCOMPARE(view.scene().settlingJointCount(), 18);
 
     if (const QByteArray out = qgetenv("FJ_VIEW3D_SNAPSHOT"); !out.isEmpty()) {
-      view.setResult(hand(true));
+      view.setResult(hand(true), stability());
       view.setView(ui::Scene3d::View::Side);
       QVERIFY(view.saveSnapshot(QString::fromLocal8Bit(out)));
     }
+  }
+
+  void theRobotAxesFollowTheRobotBaseFrame() {
+    ui::View3dWidget view;
+    view.resize(640, 480);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    core::StereoCalibration calibration = rig();
+    view.setCalibration(calibration);
+    const double dpr = view.devicePixelRatioF();
+    const QColor x_axis = colourOf(ui::Scene3dColours::kRobotAxes[0]);
+    // Halfway along the robot's x axis, in the table frame.
+    const auto on_x_axis = [](const core::StereoCalibration& c) {
+      const Eigen::Matrix4d robot_to_table = c.table_to_robot.inverse();
+      return Eigen::Vector3d(robot_to_table.topLeftCorner<3, 3>() *
+                                 Eigen::Vector3d(0.5 * ui::Scene3d::kRobotAxisMm, 0, 0) +
+                             robot_to_table.topRightCorner<3, 1>());
+    };
+    const Eigen::Vector3d before = on_x_axis(calibration);
+    QImage image = view.grabFramebuffer();
+    QColor seen = image.pixelColor((*view.project(before) * dpr).toPoint());
+    QVERIFY2(near(seen, x_axis, 40), qPrintable(text(seen)));
+
+    // A new robot base frame (e.g. from the robot base frame dialog): the axes move, the user's
+    // view does not.
+    view.setView(ui::Scene3d::View::Side);
+    double eye[3];
+    view.scene().renderer()->GetActiveCamera()->GetPosition(eye);
+    calibration.table_to_robot(0, 3) -= 60.0;  // the robot base 60 mm further along table +y
+    view.setCalibration(calibration, false);
+    double eye_after[3];
+    view.scene().renderer()->GetActiveCamera()->GetPosition(eye_after);
+    QCOMPARE(eye_after[0], eye[0]);
+    QCOMPARE(eye_after[2], eye[2]);
+    view.setView(ui::Scene3d::View::Top);
+    const Eigen::Vector3d after = on_x_axis(calibration);
+    QVERIFY((after - before).norm() > 50.0);
+    image = view.grabFramebuffer();
+    seen = image.pixelColor((*view.project(after) * dpr).toPoint());
+    QVERIFY2(near(seen, x_axis, 40), qPrintable(text(seen)));
+    seen = image.pixelColor((*view.project(before) * dpr).toPoint());
+    QVERIFY2(!near(seen, x_axis, 60), qPrintable(text(seen)));
+  }
+
+  void theLegendCountsTheColours() {
+    ui::Scene3d scene;
+    scene.setResult(hand(false), stability());
+    ui::View3dLegend legend;
+    QVERIFY2(legend.text().contains("no hand triangulated"), qPrintable(legend.text()));
+    core::StabilityUpdate update;
+    update.state = core::GuidanceState::HoldingStill;
+    update.progress = 0.4;
+    legend.setState(scene, update);
+    QVERIFY2(legend.text().contains("stable: 7") && legend.text().contains("settling: 11") &&
+                 legend.text().contains("not usable: 1") && legend.text().contains("40 %"),
+             qPrintable(legend.text()));
+    // Each count follows a dot in its colour.
+    const QColor stable = colourOf(ui::Scene3dColours::kStableJoint);
+    QVERIFY2(legend.text().contains(stable.name()), qPrintable(legend.text()));
+    update.state = core::GuidanceState::Stable;
+    update.progress = 1.0;
+    legend.setState(scene, update);
+    QVERIFY2(legend.text().contains("scan targets ready"), qPrintable(legend.text()));
+    QVERIFY(!legend.toolTip().isEmpty());
+    legend.clearState();
+    QVERIFY(legend.text().contains("no hand triangulated"));
   }
 
   void footprintsLieAlongTheFingers() {
@@ -191,7 +301,7 @@ class View3dWidgetTest : public QObject {
     QVERIFY(*after != before);
     // Drawn where the turned camera projects it.
     const QColor seen = image.pixelColor((after.value() * view.devicePixelRatioF()).toPoint());
-    QVERIFY2(near(seen, colourOf(ui::Scene3dColours::kUsableJoint), 40), qPrintable(text(seen)));
+    QVERIFY2(near(seen, colourOf(ui::Scene3dColours::kSettlingJoint), 40), qPrintable(text(seen)));
 
     // The wheel zooms in: the tip moves away from the centre of the view.
     QWheelEvent wheel(QPointF(320, 240), view.mapToGlobal(QPointF(320, 240)), QPoint(),

@@ -11,11 +11,11 @@ if(NOT VTK_FOUND)
 endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS OpenGLWidgets)
 
-add_library(fj_view3d scene3d.cpp view3d_widget.cpp)
+add_library(fj_view3d scene3d.cpp view3d_legend.cpp view3d_widget.cpp)
 set_target_properties(fj_view3d PROPERTIES AUTOMOC ON)
 target_include_directories(fj_view3d PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fj_view3d
-  PUBLIC fj_stereo Qt6::OpenGLWidgets
+  PUBLIC fj_stereo fj_stability Qt6::OpenGLWidgets
     VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
   PRIVATE VTK::CommonDataModel VTK::FiltersSources VTK::InteractionStyle VTK::RenderingFreeType)
 # The object factories of RenderingOpenGL2, InteractionStyle and RenderingFreeType (without them

@@ -1,10 +1,12 @@
 #include "view3d/scene3d.h"
 
 #include <vtkActor.h>
+#include <vtkArrowSource.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -134,13 +136,36 @@ void Scene3d::setCalibration(const core::StereoCalibration& calibration) {
       lines.add(corners[i], corners[(i + 1) % corners.size()], colour);
     }
   }
-  // The robot base frame: x red, y green, z blue, 60 mm long.
-  const Eigen::Matrix4d robot_to_table = calibration.table_to_robot.inverse();
-  const Eigen::Vector3d o = transformPoint(robot_to_table, Eigen::Vector3d::Zero());
-  lines.add(o, transformPoint(robot_to_table, {60, 0, 0}), {1.0, 0.2, 0.2});
-  lines.add(o, transformPoint(robot_to_table, {0, 60, 0}), {0.2, 1.0, 0.2});
-  lines.add(o, transformPoint(robot_to_table, {0, 0, 60}), {0.3, 0.4, 1.0});
   setup_actors_.push_back(lines.actor(1.5f));
+  // The robot base frame (table_to_robot): arrows x red, y green, z blue (lines of more than one
+  // pixel are not drawn by every OpenGL core profile).
+  const Eigen::Matrix4d robot_to_table = calibration.table_to_robot.inverse();
+  Eigen::Matrix4d x_to_axis[3];  // the arrow source points along its x: onto each robot axis
+  x_to_axis[0].setIdentity();
+  x_to_axis[1] << 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
+  x_to_axis[2] << 0, 0, -1, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 1;
+  for (int axis = 0; axis < 3; ++axis) {
+    auto arrow = vtkSmartPointer<vtkArrowSource>::New();
+    arrow->SetShaftResolution(16);
+    arrow->SetTipResolution(16);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(arrow->GetOutputPort());
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    const Eigen::Matrix4d pose =
+        robot_to_table * x_to_axis[axis] *
+        Eigen::Vector4d(kRobotAxisMm, kRobotAxisMm, kRobotAxisMm, 1.0).asDiagonal();
+    auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) matrix->SetElement(r, c, pose(r, c));
+    actor->SetUserMatrix(matrix);
+    const Colour& rgb = Scene3dColours::kRobotAxes[static_cast<std::size_t>(axis)];
+    actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    actor->GetProperty()->SetAmbient(0.45);
+    actor->GetProperty()->SetDiffuse(0.55);
+    actor->GetProperty()->SetSpecular(0.0);
+    setup_actors_.push_back(actor);
+  }
   for (const auto& a : setup_actors_) renderer_->AddActor(a);
 }
 
@@ -149,19 +174,43 @@ void Scene3d::removeResultActors() {
   for (const auto& l : labels_) renderer_->RemoveActor(l);
   result_actors_.clear();
   labels_.clear();
-  usable_joints_ = unusable_joints_ = footprints_ = 0;
+  joint_states_.clear();
+  stable_joints_ = settling_joints_ = unusable_joints_ = footprints_ = 0;
 }
 
 void Scene3d::clearResult() {
   removeResultActors();
 }
 
-void Scene3d::setResult(const core::StereoResult& result, const core::TargetOptions& options) {
+const std::array<double, 3>& Scene3d::colour(JointState state) {
+  switch (state) {
+    case JointState::Stable:
+      return Scene3dColours::kStableJoint;
+    case JointState::Settling:
+      return Scene3dColours::kSettlingJoint;
+    case JointState::Unusable:
+      break;
+  }
+  return Scene3dColours::kUnusableJoint;
+}
+
+void Scene3d::setResult(const core::StereoResult& result,
+                        const std::vector<core::JointStability>& stability,
+                        const core::TargetOptions& options) {
   removeResultActors();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int n = 0;
-  for (const core::StereoJoint& j : result.joints) {
-    if (!j.triangulated) continue;
+  for (std::size_t i = 0; i < result.joints.size(); ++i) {
+    const core::StereoJoint& j = result.joints[i];
+    if (!j.triangulated) {
+      joint_states_.push_back(std::nullopt);
+      continue;
+    }
+    const JointState state = !j.usable ? JointState::Unusable
+                             : i < stability.size() && stability[i] == core::JointStability::Stable
+                                 ? JointState::Stable
+                                 : JointState::Settling;
+    joint_states_.push_back(state);
     auto sphere = vtkSmartPointer<vtkSphereSource>::New();
     sphere->SetCenter(j.table_mm.x(), j.table_mm.y(), j.table_mm.z());
     sphere->SetRadius(kJointRadiusMm);
@@ -171,14 +220,16 @@ void Scene3d::setResult(const core::StereoResult& result, const core::TargetOpti
     mapper->SetInputConnection(sphere->GetOutputPort());
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
-    const Colour& colour = j.usable ? Scene3dColours::kUsableJoint : Scene3dColours::kUnusableJoint;
-    actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    const Colour& rgb = colour(state);
+    actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
     // Ambient + diffuse = 1: the point facing the headlight has the colour itself.
     actor->GetProperty()->SetAmbient(0.45);
     actor->GetProperty()->SetDiffuse(0.55);
     actor->GetProperty()->SetSpecular(0.0);
     result_actors_.push_back(actor);
-    (j.usable ? usable_joints_ : unusable_joints_) += 1;
+    (state == JointState::Stable     ? stable_joints_
+     : state == JointState::Settling ? settling_joints_
+                                     : unusable_joints_) += 1;
     sum += j.table_mm;
     ++n;
 
@@ -216,7 +267,7 @@ void Scene3d::setResult(const core::StereoResult& result, const core::TargetOpti
       box.push_back(c + kFootprintThicknessMm * t.normal_table);
     result_actors_.push_back(quadsActor(
         box, {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}},
-        Scene3dColours::kFootprint, 0.45));
+        Scene3dColours::kFootprint, kFootprintOpacity));
     ++footprints_;
   }
   for (const auto& a : result_actors_) renderer_->AddActor(a);
@@ -254,7 +305,7 @@ void Scene3d::setView(View view) {
   } else if (view == View::Side) {
     // Onto the hand when one is shown, from closer: its joints' heights are what a side view is
     // for.
-    const bool hand = usable_joints_ + unusable_joints_ > 0;
+    const bool hand = usableJointCount() + unusable_joints_ > 0;
     const Eigen::Vector3d focus = hand ? result_centre_ : centre;
     const double d = hand ? 0.55 * distance : distance;
     const double a = 30.0 * kPi / 180.0;

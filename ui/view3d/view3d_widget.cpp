@@ -57,15 +57,16 @@ View3dWidget::~View3dWidget() {
   doneCurrent();
 }
 
-void View3dWidget::setCalibration(const core::StereoCalibration& calibration) {
+void View3dWidget::setCalibration(const core::StereoCalibration& calibration, bool reset_view) {
   scene_.setCalibration(calibration);
-  scene_.setView(Scene3d::View::Top);
+  if (reset_view || first_view_pending_) scene_.setView(Scene3d::View::Top);
   first_view_pending_ = false;
   update();
 }
 
-void View3dWidget::setResult(const core::StereoResult& result) {
-  scene_.setResult(result);
+void View3dWidget::setResult(const core::StereoResult& result,
+                             const std::vector<core::JointStability>& stability) {
+  scene_.setResult(result, stability);
   if (first_view_pending_ && !scene_.hasCalibration()) {
     scene_.setView(Scene3d::View::Top);
     first_view_pending_ = false;

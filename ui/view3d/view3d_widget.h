@@ -33,8 +33,12 @@ class View3dWidget : public QOpenGLWidget {
   ~View3dWidget() override;
 
   Scene3d& scene() { return scene_; }
-  void setCalibration(const core::StereoCalibration& calibration);
-  void setResult(const core::StereoResult& result);
+  // `reset_view`: look at the new setup from the top (else the user's view stays, e.g. when only
+  // the robot base frame changed).
+  void setCalibration(const core::StereoCalibration& calibration, bool reset_view = true);
+  // `stability`: the per-joint states of the frame (StabilityUpdate::joints), see Scene3d.
+  void setResult(const core::StereoResult& result,
+                 const std::vector<core::JointStability>& stability = {});
   void clearResult();
   void setView(Scene3d::View view);
 
