@@ -33,6 +33,7 @@ add_library(fj_ui
   scan_controller.cpp
   session.cpp
   settings_dialog.cpp
+  robot_frame_dialog.cpp
   stereo_calibration_dialog.cpp
   stereo_controller.cpp
   stereo_mode.cpp

@@ -21,6 +21,12 @@ class StereoController : public QObject {
   // empty string, or a sentence naming the file and what is wrong with it.
   QString loadCalibration(const QString& path);
   void clearCalibration();
+  // Replaces the loaded calibration's table_to_robot (table mm -> robot base mm, e.g. from a new
+  // hand-eye calibration) and saves the calibration file atomically, so that the next start loads
+  // it too; the pipeline's targets, the published and the exported ones (the last stable set,
+  // re-expressed) use it from now on. Returns an empty string, or why it was not applied (no
+  // calibration, not a rigid transform, the file could not be written): then nothing changed.
+  QString setTableToRobot(const Eigen::Matrix4d& table_to_robot);
   std::shared_ptr<const core::StereoCalibration> calibration() const { return calibration_; }
   QString calibrationPath() const { return calibration_path_; }
 
@@ -43,6 +49,8 @@ class StereoController : public QObject {
 
  signals:
   void calibrationChanged(bool loaded);
+  // setTableToRobot() applied a new robot base frame to the loaded calibration.
+  void tableToRobotChanged();
   // A stable stereo joint set: how many targets are usable, and the message's sequence number (0
   // when not publishing).
   void stableTargets(int usable_targets, quint64 sequence);

@@ -14,9 +14,11 @@
 #include <QVBoxLayout>
 
 #include "main_window.h"
+#include "robot_frame_dialog.h"
 #include "settings_keys.h"
 #include "stereo_calibration_dialog.h"
 #if defined(FJ_HAVE_VIEW3D)
+#include "view3d/view3d_legend.h"
 #include "view3d/view3d_widget.h"
 #endif
 
@@ -34,6 +36,9 @@ StereoMode::StereoMode(MainWindow& window)
 #endif
   if (view_) {
     layout->addWidget(view_, 1);
+    legend_ = new View3dLegend(box);
+    legend_->setContentsMargins(6, 2, 6, 2);
+    layout->addWidget(legend_);
     top_ = bar->addAction(QString(), this, [this] { view_->setView(Scene3d::View::Top); });
     side_ = bar->addAction(QString(), this, [this] { view_->setView(Scene3d::View::Side); });
     camera_ = bar->addAction(QString(), this, [this] { view_->setView(Scene3d::View::Camera); });
@@ -66,6 +71,7 @@ StereoMode::StereoMode(MainWindow& window)
   QMenu* tools = window.toolsMenu();
   tools->addSeparator();
   wizard_ = tools->addAction(QString(), this, [this] { openWizard(); });
+  robot_frame_ = tools->addAction(QString(), this, [this] { openRobotFrameDialog(); });
   publish_ = tools->addAction(QString());
   publish_->setCheckable(true);
   connect(publish_, &QAction::triggered, this, &StereoMode::setPublishing);
@@ -84,7 +90,10 @@ StereoMode::StereoMode(MainWindow& window)
           [this](const QImage&, const ProcessedFrame& frame) {
             controller_.onFrame(frame);
 #if defined(FJ_HAVE_VIEW3D)
-            if (view_ && frame.stereo) view_->setResult(*frame.stereo);
+            if (view_ && frame.stereo) {
+              view_->setResult(*frame.stereo, frame.stability.joints);
+              legend_->setState(view_->scene(), frame.stability);
+            }
 #endif
           });
   connect(
@@ -99,15 +108,28 @@ StereoMode::StereoMode(MainWindow& window)
   connect(&controller_, &StereoController::calibrationChanged, this, [this](bool loaded) {
 #if defined(FJ_HAVE_VIEW3D)
     if (view_ && loaded) view_->setCalibration(*controller_.calibration());
-    if (view_ && !loaded) view_->clearResult();
+    if (view_ && !loaded) {
+      view_->clearResult();
+      legend_->clearState();
+    }
 #endif
     export_->setEnabled(loaded);
+    robot_frame_->setEnabled(loaded);
+    if (robot_dialog_) robot_dialog_->close();  // it edits the calibration it was opened on
+  });
+  connect(&controller_, &StereoController::tableToRobotChanged, this, [this] {
+#if defined(FJ_HAVE_VIEW3D)
+    if (view_) view_->setCalibration(*controller_.calibration(), false);
+#endif
+    showStatus(tr("Robot base frame saved in %1: the 3D view and the scan targets use it.")
+                   .arg(QFileInfo(controller_.calibrationPath()).fileName()));
   });
   window.installEventFilter(this);
   retranslate();
 
   QSettings settings;
   export_->setEnabled(false);
+  robot_frame_->setEnabled(false);
   const QString stored = settings.value(keys::kStereoCalibration).toString();
   if (!stored.isEmpty()) {
     const QString error = controller_.loadCalibration(stored);
@@ -178,6 +200,25 @@ StereoCalibrationDialog* StereoMode::openWizard() {
   return dialog_;
 }
 
+RobotFrameDialog* StereoMode::openRobotFrameDialog() {
+  const auto calibration = controller_.calibration();
+  if (!calibration) {
+    QMessageBox::information(&window_, tr("Robot base frame"),
+                             tr("Load a stereo calibration first: the robot base frame is "
+                                "stored in it."));
+    return nullptr;
+  }
+  if (!robot_dialog_) {
+    robot_dialog_ = new RobotFrameDialog(
+        calibration->table_to_robot, controller_.calibrationPath(),
+        [this](const Eigen::Matrix4d& T) { return controller_.setTableToRobot(T); }, &window_);
+    robot_dialog_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  robot_dialog_->show();
+  robot_dialog_->raise();
+  return robot_dialog_;
+}
+
 bool StereoMode::eventFilter(QObject* watched, QEvent* event) {
   if (watched == &window_ && event->type() == QEvent::LanguageChange) retranslate();
   return QObject::eventFilter(watched, event);
@@ -187,6 +228,9 @@ void StereoMode::retranslate() {
   dock_->setWindowTitle(tr("3D view"));
   load_->setText(tr("Load stereo &calibration…"));
   wizard_->setText(tr("Stereo calibration &wizard…"));
+  robot_frame_->setText(tr("&Robot base frame…"));
+  robot_frame_->setToolTip(
+      tr("The transform from the table frame to the robot base frame (a hand-eye calibration)"));
   publish_->setText(tr("&Publish targets to robot"));
   export_->setText(tr("E&xport targets…"));
   if (top_) {

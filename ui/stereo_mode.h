@@ -1,5 +1,6 @@
-// The stereo mode of the main window: the "3D view" dock, "Load stereo calibration..." in the
-// Source menu, and in the Tools menu the stereo calibration wizard, "Publish targets to robot" and
+// The stereo mode of the main window: the "3D view" dock (with the legend of the joint colours),
+// "Load stereo calibration..." in the Source menu, and in the Tools menu the stereo calibration
+// wizard, "Robot base frame..." (the calibration's table_to_robot), "Publish targets to robot" and
 // "Export targets...". Owns the StereoController; the main window only creates it.
 #pragma once
 
@@ -15,7 +16,9 @@ class QLabel;
 namespace fj::ui {
 
 class MainWindow;
+class RobotFrameDialog;
 class StereoCalibrationDialog;
+class View3dLegend;
 class View3dWidget;
 
 class StereoMode : public QObject {
@@ -31,6 +34,8 @@ class StereoMode : public QObject {
   View3dWidget* view() const { return view_; }  // null when OpenGL is unavailable
   QAction* loadCalibrationAction() const { return load_; }
   QAction* wizardAction() const { return wizard_; }
+  QAction* robotFrameAction() const { return robot_frame_; }
+  View3dLegend* legend() const { return legend_; }  // null when OpenGL is unavailable
   QAction* publishAction() const { return publish_; }
   QAction* exportAction() const { return export_; }
 
@@ -39,6 +44,8 @@ class StereoMode : public QObject {
   void setPublishing(bool on);
   void exportTargetsTo(const QString& path);
   StereoCalibrationDialog* openWizard();
+  // The robot base frame dialog on the loaded calibration (null, with a message, without one).
+  RobotFrameDialog* openRobotFrameDialog();
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -51,10 +58,13 @@ class StereoMode : public QObject {
   StereoController controller_;
   QDockWidget* dock_ = nullptr;
   View3dWidget* view_ = nullptr;
+  View3dLegend* legend_ = nullptr;
   QLabel* unavailable_ = nullptr;
-  QAction *load_ = nullptr, *wizard_ = nullptr, *publish_ = nullptr, *export_ = nullptr;
+  QAction *load_ = nullptr, *wizard_ = nullptr, *robot_frame_ = nullptr, *publish_ = nullptr,
+          *export_ = nullptr;
   QAction *top_ = nullptr, *side_ = nullptr, *camera_ = nullptr, *snapshot_ = nullptr;
   QPointer<StereoCalibrationDialog> dialog_;
+  QPointer<RobotFrameDialog> robot_dialog_;
 };
 
 }  // namespace fj::ui

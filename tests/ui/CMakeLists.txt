@@ -28,3 +28,4 @@ set_tests_properties(translation_test_danish_locale PROPERTIES
 fj_add_qttest(target_publisher_test)
 fj_add_qttest(stereo_pipeline_test fj_synth)
 fj_add_qttest(calibration_runner_test fj_synth)
+fj_add_qttest(robot_frame_dialog_test fj_synth)
