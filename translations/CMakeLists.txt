@@ -1,5 +1,5 @@
-# Translations of the user interface (ui/ and ui/labelling/). lrelease runs in every build and the
-# .qm files are embedded into fj_ui's resources under :/i18n, where installTranslators() and the
+# Translations of the user interface (ui/, ui/labelling/ and ui/view3d/). lrelease runs in every
+# build and the .qm files are embedded into fj_ui's resources under :/i18n, where installTranslators() and the
 # patient window look for them, so nothing is installed beside the executables.
 # lupdate runs only on request, never in a normal build:
 #   cmake --build build --target update_translations
@@ -8,7 +8,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core LinguistTools)
 
 file(GLOB fj_translated_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h
-  ${PROJECT_SOURCE_DIR}/ui/labelling/*.cpp ${PROJECT_SOURCE_DIR}/ui/labelling/*.h)
+  ${PROJECT_SOURCE_DIR}/ui/labelling/*.cpp ${PROJECT_SOURCE_DIR}/ui/labelling/*.h
+  ${PROJECT_SOURCE_DIR}/ui/view3d/*.cpp ${PROJECT_SOURCE_DIR}/ui/view3d/*.h)
 
 # Source locations are left out of the .ts files so that an edit elsewhere in a source file does
 # not change them (several people edit ui/ at the same time).

@@ -1943,6 +1943,109 @@
     </message>
 </context>
 <context>
+    <name>fj::ui::RobotFrameDialog</name>
+    <message>
+        <source>Robot base frame</source>
+        <translation>Robottens basisramme</translation>
+    </message>
+    <message>
+        <source>The rigid transform from the table frame to the robot base frame, as a hand-eye calibration gives it: X_robot = R · X_table + t (rotation R in the first three columns, translation t in mm in the last). OK stores it in the stereo calibration %1.</source>
+        <translation>Den stive transformation fra bordets koordinatsystem til robottens basisramme, som en hånd-øje-kalibrering giver den: X_robot = R · X_bord + t (rotationen R i de første tre kolonner, translationen t i mm i den sidste). OK gemmer den i stereokalibreringen %1.</translation>
+    </message>
+    <message>
+        <source>R · x</source>
+        <translation>R · x</translation>
+    </message>
+    <message>
+        <source>R · y</source>
+        <translation>R · y</translation>
+    </message>
+    <message>
+        <source>R · z</source>
+        <translation>R · z</translation>
+    </message>
+    <message>
+        <source>t (mm)</source>
+        <translation>t (mm)</translation>
+    </message>
+    <message>
+        <source>Row %1, column %2</source>
+        <translation>Række %1, kolonne %2</translation>
+    </message>
+    <message>
+        <source>The bottom row of a rigid transform is always 0 0 0 1.</source>
+        <translation>Den nederste række i en stiv transformation er altid 0 0 0 1.</translation>
+    </message>
+    <message>
+        <source>Load from file…</source>
+        <translation>Indlæs fra fil…</translation>
+    </message>
+    <message>
+        <source>A stereo calibration or another OpenCV YAML/JSON file with a 4x4 table_to_robot or transform matrix, or a text file of 16 numbers in 4 rows.</source>
+        <translation>En stereokalibrering eller en anden OpenCV YAML/JSON-fil med en 4x4-matrix table_to_robot eller transform, eller en tekstfil med 16 tal i 4 rækker.</translation>
+    </message>
+    <message>
+        <source>Load robot base frame</source>
+        <translation>Indlæs robottens basisramme</translation>
+    </message>
+    <message>
+        <source>Transforms (*.yaml *.yml *.json *.xml *.txt);;All files (*)</source>
+        <translation>Transformationer (*.yaml *.yml *.json *.xml *.txt);;Alle filer (*)</translation>
+    </message>
+    <message>
+        <source>Nearest rotation</source>
+        <translation>Nærmeste rotation</translation>
+    </message>
+    <message>
+        <source>Replaces a rotation whose values were rounded by the nearest exact rotation.</source>
+        <translation>Erstatter en rotation med afrundede værdier med den nærmeste nøjagtige rotation.</translation>
+    </message>
+    <message>
+        <source>Back to the calibration&apos;s transform.</source>
+        <translation>Tilbage til kalibreringens transformation.</translation>
+    </message>
+    <message>
+        <source>Row %1, column %2 is empty.</source>
+        <translation>Række %1, kolonne %2 er tom.</translation>
+    </message>
+    <message>
+        <source>Row %1, column %2: “%3” is not a number.</source>
+        <translation>Række %1, kolonne %2: “%3” er ikke et tal.</translation>
+    </message>
+    <message>
+        <source>The rotation (the first three columns) is not orthonormal: R^T·R differs from the identity by up to %1 (at most %2 is allowed). Its columns must be unit vectors at right angles; if the values were rounded, “Nearest rotation” corrects them.</source>
+        <translation>Rotationen (de første tre kolonner) er ikke ortonormal: R^T·R afviger fra identiteten med op til %1 (højst %2 er tilladt). Kolonnerne skal være enhedsvektorer vinkelret på hinanden; hvis værdierne er afrundede, retter “Nærmeste rotation” dem.</translation>
+    </message>
+    <message>
+        <source>The rotation has determinant %1: it mirrors the frame (a left-handed frame), which no robot pose does. Check the signs of its columns.</source>
+        <translation>Rotationen har determinanten %1: den spejler koordinatsystemet (et venstrehåndet system), hvilket ingen robotstilling gør. Kontrollér fortegnene i kolonnerne.</translation>
+    </message>
+    <message>
+        <source>The transform is not rigid.</source>
+        <translation>Transformationen er ikke stiv.</translation>
+    </message>
+    <message>
+        <source>no rotation</source>
+        <translation>ingen rotation</translation>
+    </message>
+    <message>
+        <source>a rotation of %1° about (%2, %3, %4)</source>
+        <translation>en rotation på %1° om (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>A rigid transform: %1. The robot base&apos;s origin lies at (%2, %3, %4) mm in the table frame.</source>
+        <translation>En stiv transformation: %1. Robotbasens origo ligger i (%2, %3, %4) mm i bordets koordinatsystem.</translation>
+    </message>
+    <message>
+        <source>The file was not loaded (the values above are unchanged): %1</source>
+        <translation>Filen blev ikke indlæst (værdierne ovenfor er uændrede): %1</translation>
+    </message>
+    <message>
+        <source>The rotation is too far from a rotation to be corrected (a wrong sign, a swapped or scaled column?): check the values.</source>
+        <translation>Matricen er for langt fra en rotation til at kunne rettes (et forkert fortegn, en ombyttet eller skaleret kolonne?): kontrollér værdierne.</translation>
+    </message>
+</context>
+<context>
     <name>fj::ui::ScanController</name>
     <message>
         <source>No camera or file found (%1). Check the cable or the path, then retry.</source>
@@ -2139,6 +2242,14 @@ Område: %5 til %6</translation>
         <source>There are no scan targets to export yet: load a stereo calibration, start a stereo source and hold the hand still until it is stable.</source>
         <translation>Der er endnu ingen scanningsmål at eksportere: indlæs en stereokalibrering, start en stereokilde, og hold hånden stille, til den er stabil.</translation>
     </message>
+    <message>
+        <source>Load a stereo calibration first: the robot base frame is stored in it.</source>
+        <translation>Indlæs først en stereokalibrering: robottens basisramme gemmes i den.</translation>
+    </message>
+    <message>
+        <source>The robot base frame was not applied: %1</source>
+        <translation>Robottens basisramme blev ikke anvendt: %1</translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::StereoMode</name>
@@ -2245,6 +2356,89 @@ Område: %5 til %6</translation>
     <message>
         <source>The 3D view is unavailable: this display offers no OpenGL 3.2.</source>
         <translation>3D-visningen er ikke tilgængelig: denne skærm understøtter ikke OpenGL 3.2.</translation>
+    </message>
+    <message>
+        <source>Robot base frame saved in %1: the 3D view and the scan targets use it.</source>
+        <translation>Robottens basisramme er gemt i %1: 3D-visningen og scanningsmålene bruger den.</translation>
+    </message>
+    <message>
+        <source>Robot base frame</source>
+        <translation>Robottens basisramme</translation>
+    </message>
+    <message>
+        <source>Load a stereo calibration first: the robot base frame is stored in it.</source>
+        <translation>Indlæs først en stereokalibrering: robottens basisramme gemmes i den.</translation>
+    </message>
+    <message>
+        <source>&amp;Robot base frame…</source>
+        <translation>&amp;Robottens basisramme…</translation>
+    </message>
+    <message>
+        <source>The transform from the table frame to the robot base frame (a hand-eye calibration)</source>
+        <translation>Transformationen fra bordets koordinatsystem til robottens basisramme (en hånd-øje-kalibrering)</translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::View3dLegend</name>
+    <message>
+        <source>Joint colours: green, usable and held still for the hold time; yellow, usable but still settling (the hand has not been still long enough, or this joint was seen in too few frames of the hold); red, triangulated but not usable (see the detection panel). Scan targets are sent for the stable set.</source>
+        <translation>Ledfarver: grøn, brugbart og holdt stille i hele holdetiden; gul, brugbart, men endnu ikke faldet til ro (hånden har ikke været stille længe nok, eller leddet er set i for få billeder under holdet); rød, trianguleret, men ikke brugbart (se detektionspanelet). Scanningsmål sendes for det stabile sæt.</translation>
+    </message>
+    <message>
+        <source>stable</source>
+        <translation>stabil</translation>
+    </message>
+    <message>
+        <source>settling</source>
+        <translation>falder til ro</translation>
+    </message>
+    <message>
+        <source>not usable</source>
+        <translation>ikke brugbar</translation>
+    </message>
+    <message>
+        <source>no hand triangulated</source>
+        <translation>ingen hånd trianguleret</translation>
+    </message>
+    <message>
+        <source>stable: %1</source>
+        <translation>stabile: %1</translation>
+    </message>
+    <message>
+        <source>settling: %1</source>
+        <translation>falder til ro: %1</translation>
+    </message>
+    <message>
+        <source>not usable: %1</source>
+        <translation>ikke brugbare: %1</translation>
+    </message>
+    <message>
+        <source>no hand</source>
+        <translation>ingen hånd</translation>
+    </message>
+    <message>
+        <source>the hand is partly outside</source>
+        <translation>hånden er delvist udenfor</translation>
+    </message>
+    <message>
+        <source>the other hand is placed</source>
+        <translation>den anden hånd er lagt</translation>
+    </message>
+    <message>
+        <source>detection not accepted</source>
+        <translation>detektionen er ikke godkendt</translation>
+    </message>
+    <message>
+        <source>moving: the hold starts again</source>
+        <translation>bevægelse: holdet starter forfra</translation>
+    </message>
+    <message>
+        <source>holding still, %1 %</source>
+        <translation>holdes stille, %1 %</translation>
+    </message>
+    <message>
+        <source>stable: scan targets ready</source>
+        <translation>stabil: scanningsmålene er klar</translation>
     </message>
 </context>
 <context>

@@ -1942,6 +1942,109 @@
     </message>
 </context>
 <context>
+    <name>fj::ui::RobotFrameDialog</name>
+    <message>
+        <source>Robot base frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rigid transform from the table frame to the robot base frame, as a hand-eye calibration gives it: X_robot = R · X_table + t (rotation R in the first three columns, translation t in mm in the last). OK stores it in the stereo calibration %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R · x</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R · y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R · z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>t (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1, column %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The bottom row of a rigid transform is always 0 0 0 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load from file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A stereo calibration or another OpenCV YAML/JSON file with a 4x4 table_to_robot or transform matrix, or a text file of 16 numbers in 4 rows.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load robot base frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transforms (*.yaml *.yml *.json *.xml *.txt);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nearest rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replaces a rotation whose values were rounded by the nearest exact rotation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back to the calibration&apos;s transform.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1, column %2 is empty.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1, column %2: “%3” is not a number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rotation (the first three columns) is not orthonormal: R^T·R differs from the identity by up to %1 (at most %2 is allowed). Its columns must be unit vectors at right angles; if the values were rounded, “Nearest rotation” corrects them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rotation has determinant %1: it mirrors the frame (a left-handed frame), which no robot pose does. Check the signs of its columns.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The transform is not rigid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no rotation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a rotation of %1° about (%2, %3, %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A rigid transform: %1. The robot base&apos;s origin lies at (%2, %3, %4) mm in the table frame.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file was not loaded (the values above are unchanged): %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The rotation is too far from a rotation to be corrected (a wrong sign, a swapped or scaled column?): check the values.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>fj::ui::ScanController</name>
     <message>
         <source>No camera or file found (%1). Check the cable or the path, then retry.</source>
@@ -2138,6 +2241,14 @@ Bereich: %5 bis %6</translation>
         <source>There are no scan targets to export yet: load a stereo calibration, start a stereo source and hold the hand still until it is stable.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Load a stereo calibration first: the robot base frame is stored in it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The robot base frame was not applied: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::StereoMode</name>
@@ -2243,6 +2354,89 @@ Bereich: %5 bis %6</translation>
     </message>
     <message>
         <source>The 3D view is unavailable: this display offers no OpenGL 3.2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot base frame saved in %1: the 3D view and the scan targets use it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Robot base frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load a stereo calibration first: the robot base frame is stored in it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Robot base frame…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The transform from the table frame to the robot base frame (a hand-eye calibration)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>fj::ui::View3dLegend</name>
+    <message>
+        <source>Joint colours: green, usable and held still for the hold time; yellow, usable but still settling (the hand has not been still long enough, or this joint was seen in too few frames of the hold); red, triangulated but not usable (see the detection panel). Scan targets are sent for the stable set.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>settling</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not usable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no hand triangulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stable: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>settling: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not usable: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the hand is partly outside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the other hand is placed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>detection not accepted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>moving: the hold starts again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>holding still, %1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stable: scan targets ready</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
