@@ -84,10 +84,6 @@ vtkSmartPointer<vtkActor> quadsActor(const std::vector<Eigen::Vector3d>& corners
   return actor;
 }
 
-Eigen::Vector3d transformPoint(const Eigen::Matrix4d& T, const Eigen::Vector3d& p) {
-  return T.topLeftCorner<3, 3>() * p + T.topRightCorner<3, 1>();
-}
-
 // Where the rays through the image corners meet the table (at most `far_mm` along the ray).
 std::vector<Eigen::Vector3d> cornersOnTable(const core::PinholeCamera& c, double far_mm) {
   const double w = c.image_size.width - 1.0, h = c.image_size.height - 1.0;
