@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "detector/errors.h"
 
@@ -17,9 +18,43 @@ int processingScale(int frame_width, const SegmentationOptions& options) {
 
 cv::Mat decimate(const cv::Mat& bgr, int scale) {
   if (scale <= 1) return bgr;
+  CV_Assert(bgr.type() == CV_8UC3 && scale <= 16);  // 16 x 16 x 255 still fits 16 bits
   const int w = bgr.cols / scale, h = bgr.rows / scale;
   cv::Mat out;
-  cv::resize(bgr(cv::Rect(0, 0, w * scale, h * scale)), out, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+  if (scale == 2) {
+    // OpenCV vectorises its 2x2 area path (and rounds it half up); larger factors fall back to a
+    // per-pixel loop over all scale x scale source offsets, which the separable sums below beat.
+    cv::resize(bgr(cv::Rect(0, 0, w * scale, h * scale)), out, cv::Size(w, h), 0, 0,
+               cv::INTER_AREA);
+    return out;
+  }
+  out.create(h, w, CV_8UC3);
+  // The mean of a block exactly as OpenCV's integer area path rounds it: sum * (1 / area) in
+  // float, rounded to nearest, so the output is the same bit for bit.
+  const int area = scale * scale;
+  const float inv_area = 1.f / static_cast<float>(area);
+  std::vector<unsigned char> mean_of(static_cast<std::size_t>(area * 255 + 1));
+  for (std::size_t sum = 0; sum < mean_of.size(); ++sum)
+    mean_of[sum] = cv::saturate_cast<unsigned char>(static_cast<float>(sum) * inv_area);
+  const int n = 3 * w * scale;  // values of a source row that are used
+  std::vector<unsigned short> column_sum(static_cast<std::size_t>(n));
+  for (int y = 0; y < h; ++y) {
+    const unsigned char* src = bgr.ptr<unsigned char>(y * scale);
+    for (int i = 0; i < n; ++i) column_sum[i] = src[i];
+    for (int k = 1; k < scale; ++k) {
+      src = bgr.ptr<unsigned char>(y * scale + k);
+      for (int i = 0; i < n; ++i)
+        column_sum[i] = static_cast<unsigned short>(column_sum[i] + src[i]);
+    }
+    auto* dst = out.ptr<unsigned char>(y);
+    const unsigned short* block = column_sum.data();
+    for (int x = 0; x < w; ++x, block += 3 * scale, dst += 3)
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int j = 0; j < scale; ++j) sum += block[3 * j + c];
+        dst[c] = mean_of[static_cast<std::size_t>(sum)];
+      }
+  }
   return out;
 }
 

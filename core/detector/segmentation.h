@@ -16,8 +16,9 @@ namespace fj::core {
 // `processing_width_px` (never upsampled). 400 -> 1, 640 -> 2 (320), 1024 -> 3 (341), 1280 -> 3.
 int processingScale(int frame_width, const SegmentationOptions& options);
 
-// Decimates by an integer factor with area averaging (OpenCV's fast integer path: the frame is
-// cropped by fewer than `scale` px on the right and bottom). Returns `bgr` itself for scale 1.
+// Decimates by an integer factor with area averaging, the same bit for bit as OpenCV's INTER_AREA
+// integer path (the frame is cropped by fewer than `scale` px on the right and bottom). Returns
+// `bgr` itself for scale 1. `bgr` is CV_8UC3; scale at most 16.
 cv::Mat decimate(const cv::Mat& bgr, int scale);
 
 // Per-channel classification table for the rate-of-change test, built once per options.

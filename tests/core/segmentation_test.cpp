@@ -180,6 +180,22 @@ TEST(Segmentation, ProcessingScaleIsTheNearestFactor) {
   EXPECT_EQ(small.at<cv::Vec3b>(10, 10), cv::Vec3b(1, 2, 3));
 }
 
+TEST(Segmentation, DecimationIsOpenCvsAreaAveraging) {
+  // Bit for bit what cv::resize(INTER_AREA) gives for the cropped frame, rounding included.
+  cv::Mat frame(203, 301, CV_8UC3);
+  cv::RNG rng(7);
+  rng.fill(frame, cv::RNG::UNIFORM, 0, 256);
+  for (int scale = 2; scale <= 6; ++scale) {
+    const int w = frame.cols / scale, h = frame.rows / scale;
+    cv::Mat expected;
+    cv::resize(frame(cv::Rect(0, 0, w * scale, h * scale)), expected, cv::Size(w, h), 0, 0,
+               cv::INTER_AREA);
+    const cv::Mat small = decimate(frame, scale);
+    ASSERT_EQ(small.size(), expected.size()) << "scale " << scale;
+    EXPECT_EQ(cv::norm(small, expected, cv::NORM_INF), 0.0) << "scale " << scale;
+  }
+}
+
 TEST(TableFromBorder, GradientTableWithAForearmOnOneEdge) {
   // A lit table with a gradient, a hand and a forearm across a third of the top edge: the robust
   // border fit recovers the table everywhere, under the hand too.
