@@ -32,10 +32,20 @@ inline float sampleBilinear(const cv::Mat& img, cv::Point2f p) {
          fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
-// True when the nearest pixel of `p` is set in the CV_8U mask.
+// True when the nearest pixel of `p` is set in the CV_8U mask (halves round away from zero, as
+// std::lround does; false for a non-finite `p`). Inlined: it is called per band sample.
 inline bool inMask(const cv::Mat& mask, cv::Point2f p) {
-  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
-  return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<unsigned char>(y, x) != 0;
+  // The nearest pixel lies on the image exactly when -0.5 < coordinate < size - 0.5.
+  if (!(p.x > -0.5f && p.y > -0.5f && p.x < static_cast<float>(mask.cols) - 0.5f &&
+        p.y < static_cast<float>(mask.rows) - 0.5f))
+    return false;
+  // Both coordinates are now above -0.5: truncation and the exact fraction v - trunc(v) round
+  // them.
+  auto nearest = [](float v) {
+    const int i = static_cast<int>(v);
+    return v - static_cast<float>(i) >= 0.5f ? i + 1 : i;
+  };
+  return mask.at<unsigned char>(nearest(p.y), nearest(p.x)) != 0;
 }
 
 }  // namespace fj::core

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "detector/detector.h"
 #include "detector/finger_band.h"
@@ -57,6 +58,26 @@ FingerScene straightFinger(double angle_deg, float width, bool neighbours) {
 
 double angleDeg(cv::Point2f a, cv::Point2f b) {
   return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.f, 1.f)) * 180.0 / CV_PI;
+}
+
+TEST(FingerBand, InMaskTakesThePixelStdLroundNames) {
+  // One pixel set per row and column of a small mask: inMask must name the same pixel as
+  // std::lround on both coordinates, halves and the largest float below a half included.
+  cv::Mat mask = cv::Mat::zeros(5, 7, CV_8U);
+  const float below_half = std::nextafter(0.5f, 0.f);
+  const std::vector<float> vs = {-0.5f, -below_half, -0.1f, 0.f,  below_half, 0.5f, 1.49f,
+                                 2.5f,  3.5f,        5.5f,  6.4f, 6.5f,       7.f,  NAN};
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      mask.setTo(0);
+      mask.at<unsigned char>(y, x) = 255;
+      for (float px : vs)
+        for (float py : vs) {
+          const bool expected =
+              !std::isnan(px) && !std::isnan(py) && std::lround(px) == x && std::lround(py) == y;
+          EXPECT_EQ(inMask(mask, {px, py}), expected) << px << ", " << py;
+        }
+    }
 }
 
 TEST(FingerBand, StraightFingerGivesItsAxisAndWidth) {
