@@ -36,8 +36,9 @@ struct CreaseProfile {
   std::vector<float> e;  // normalised evidence per level
   float at(float dist) const {
     const float x = (dist - from) / step;
-    const int i = static_cast<int>(std::floor(x));
-    if (i < 0 || i + 1 >= static_cast<int>(e.size())) return 0.f;
+    // floor(x) + 1 is an index of e exactly when 0 <= x < size - 1 (there floor is truncation).
+    if (!(x >= 0.f && x < static_cast<float>(e.size()) - 1.f)) return 0.f;
+    const int i = static_cast<int>(x);
     const float f = x - static_cast<float>(i);
     return (1.f - f) * e[i] + f * e[i + 1];
   }
