@@ -118,106 +118,146 @@ float FingerBand::medianWidth(float from, float to) const {
   return w[w.size() / 2];
 }
 
+namespace {
+
+// Sizes of a finger's band, from the expected finger width and length (see traceFingerBand).
+struct BandLayout {
+  int J = 0, width = 0;  // samples across: offsets -J..J px
+  int k = 0;             // crease half-width, px
+  float from = 0.f, to = 0.f, fit_to = 0.f;
+  BandLayout(float fw, float length, const FingerBandOptions& options)
+      : J(std::max(3, static_cast<int>(std::ceil(1.0f * fw)))),
+        width(2 * J + 1),
+        k(std::max(1, static_cast<int>(std::lround(0.08f * fw)))),
+        from(options.from_fw * fw),
+        to(std::max(from + 4.f, options.to_fw * fw)),
+        fit_to(std::max(from + 3.f, std::min(options.fit_to_fw * fw, length))) {}
+};
+
+// Moves `band.tip` across the axis so that the first level starts inside the finger. A tip on the
+// outer corner of a cap (a touching finger's) puts the first level's centre near the outline:
+// start half a finger width inside it (or in the middle of a narrower run).
+void centreTip(const cv::Mat& mask, const BandLayout& lay, float fw, FingerBand& band) {
+  const int J = lay.J;
+  const cv::Point2f q = perp(band.dir), c = band.tip + lay.from * band.dir;
+  int j0 = 0;
+  if (!inMask(mask, c))
+    for (int j = 1; j <= J && j0 == 0; ++j)
+      j0 = inMask(mask, c + static_cast<float>(j) * q)   ? j
+           : inMask(mask, c - static_cast<float>(j) * q) ? -j
+                                                         : 0;
+  const cv::Point2f c0 = c + static_cast<float>(j0) * q;
+  int left = 0, right = 0;
+  while (left < J && inMask(mask, c0 - static_cast<float>(left + 1) * q)) ++left;
+  while (right < J && inMask(mask, c0 + static_cast<float>(right + 1) * q)) ++right;
+  const float half = 0.5f * fw;
+  float shift = static_cast<float>(j0);
+  if (static_cast<float>(left + right) < fw)
+    shift += 0.5f * static_cast<float>(right - left);
+  else if (static_cast<float>(left) < half)
+    shift += half - static_cast<float>(left);
+  else if (static_cast<float>(right) < half)
+    shift -= half - static_cast<float>(right);
+  band.tip += shift * q;
+}
+
+// One trace along the current axis: samples the levels, traces both boundaries and sets the
+// band's levels, boundaries and score. False (the band untouched) when the centre leaves the hand
+// within 4 levels.
+bool traceAlongAxis(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& lay, float fw,
+                    FingerBand& band) {
+  const int J = lay.J, width = lay.width, k = lay.k;
+  const cv::Point2f d = band.dir, q = perp(d);
+  int levels = static_cast<int>((lay.to - lay.from) / band.step) + 1;
+  std::vector<float> g(static_cast<std::size_t>(levels * width), 0.f);
+  std::vector<unsigned char> inside(g.size(), 0);
+  int valid_levels = levels;
+  for (int i = 0; i < levels; ++i) {
+    const cv::Point2f c = band.tip + (lay.from + static_cast<float>(i) * band.step) * d;
+    if (!inMask(mask, c)) {  // the centre left the hand: the band ends here
+      valid_levels = i;
+      break;
+    }
+    for (int j = 0; j < width; ++j) {
+      const cv::Point2f p = c + static_cast<float>(j - J) * q;
+      g[i * width + j] = sampleBilinear(grey, p);
+      inside[i * width + j] = inMask(mask, p) ? 1 : 0;
+    }
+  }
+  levels = valid_levels;
+  if (levels < 4) return false;
+  std::vector<float> crease(static_cast<std::size_t>(levels * width), 0.f);
+  for (int i = 0; i < levels; ++i)
+    for (int j = k; j + k < width; ++j)
+      crease[i * width + j] =
+          0.5f * (g[i * width + j - k] + g[i * width + j + k]) - g[i * width + j];
+  band.score = (traceBoundary(crease, inside, levels, J, -1, fw, band.left, band.left_free) +
+                traceBoundary(crease, inside, levels, J, +1, fw, band.right, band.right_free)) /
+               static_cast<float>(levels);
+  band.s.resize(static_cast<std::size_t>(levels));
+  for (int i = 0; i < levels; ++i) band.s[i] = lay.from + static_cast<float>(i) * band.step;
+  return true;
+}
+
+// Corrects the band's axis by the centre line of its last trace, within max_turn_deg of `dir0n`
+// (the initial direction, unit).
+void refitAxis(const BandLayout& lay, float fw, cv::Point2f dir0n, const FingerBandOptions& options,
+               FingerBand& band) {
+  const cv::Point2f d = band.dir, q = perp(d);
+  const int levels = static_cast<int>(band.s.size());
+  // Fit the centre line o(s) = a + b s, twice, the second time without outliers.
+  double a = 0.0, b = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    double sw = 0, ss = 0, so = 0, sss = 0, sso = 0;
+    for (int i = 0; i < levels; ++i) {
+      if (band.s[i] > lay.fit_to) break;
+      const double o = 0.5 * (band.left[i] + band.right[i]);
+      if (pass == 1 && std::abs(o - (a + b * band.s[i])) > 0.15 * fw) continue;
+      sw += 1, ss += band.s[i], so += o, sss += band.s[i] * band.s[i], sso += band.s[i] * o;
+    }
+    const double det = sw * sss - ss * ss;
+    if (sw < 3 || std::abs(det) < 1e-9) break;
+    b = (sw * sso - ss * so) / det;
+    a = (so - b * ss) / sw;
+  }
+  b = std::clamp(b, -0.4, 0.4);  // at most about 22 degrees per refit
+  band.tip += static_cast<float>(a) * q;
+  band.dir = normalized(d + static_cast<float>(b) * q);
+  // Never further than max_turn_deg from the initial direction: a band that locks onto the
+  // wrong lines must not carry the finger across its neighbours.
+  const float limit = std::cos(options.max_turn_deg * static_cast<float>(CV_PI) / 180.f);
+  if (dot(band.dir, dir0n) < limit) {
+    const float sgn = cross(dir0n, band.dir) >= 0.f ? 1.f : -1.f;
+    const float ang = sgn * options.max_turn_deg * static_cast<float>(CV_PI) / 180.f;
+    band.dir = {dir0n.x * std::cos(ang) - dir0n.y * std::sin(ang),
+                dir0n.x * std::sin(ang) + dir0n.y * std::cos(ang)};
+  }
+}
+
+// Traces `band` from trace number `first` on to options.iterations, refitting the axis between
+// traces; valid when every trace found the band.
+void traceFrom(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& lay, float fw,
+               cv::Point2f dir0n, const FingerBandOptions& options, int first, FingerBand& band) {
+  for (int iter = first;; ++iter) {
+    if (!traceAlongAxis(grey, mask, lay, fw, band)) return;
+    if (iter == options.iterations) break;
+    refitAxis(lay, fw, dir0n, options, band);
+  }
+  band.valid = true;
+}
+
+}  // namespace
+
 FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f tip0,
                            cv::Point2f dir0, float fw, float length,
                            const FingerBandOptions& options) {
   FingerBand band;
   band.tip = tip0;
   band.dir = normalized(dir0);
-  const cv::Point2f dir0n = band.dir;
   if (fw < 4.f || grey.empty() || mask.empty()) return band;
-  const int J = std::max(3, static_cast<int>(std::ceil(1.0f * fw)));
-  const int width = 2 * J + 1;
-  const int k = std::max(1, static_cast<int>(std::lround(0.08f * fw)));  // crease half-width, px
-  const float from = options.from_fw * fw;
-  const float to = std::max(from + 4.f, options.to_fw * fw);
-  const float fit_to = std::max(from + 3.f, std::min(options.fit_to_fw * fw, length));
-  std::vector<float> g, crease;
-  std::vector<unsigned char> inside;
-  {
-    // A tip on the outer corner of a cap (a touching finger's) puts the first level's centre near
-    // the outline: start half a finger width inside it (or in the middle of a narrower run).
-    const cv::Point2f q = perp(band.dir), c = band.tip + from * band.dir;
-    int j0 = 0;
-    if (!inMask(mask, c))
-      for (int j = 1; j <= J && j0 == 0; ++j)
-        j0 = inMask(mask, c + static_cast<float>(j) * q)   ? j
-             : inMask(mask, c - static_cast<float>(j) * q) ? -j
-                                                           : 0;
-    const cv::Point2f c0 = c + static_cast<float>(j0) * q;
-    int left = 0, right = 0;
-    while (left < J && inMask(mask, c0 - static_cast<float>(left + 1) * q)) ++left;
-    while (right < J && inMask(mask, c0 + static_cast<float>(right + 1) * q)) ++right;
-    const float half = 0.5f * fw;
-    float shift = static_cast<float>(j0);
-    if (static_cast<float>(left + right) < fw)
-      shift += 0.5f * static_cast<float>(right - left);
-    else if (static_cast<float>(left) < half)
-      shift += half - static_cast<float>(left);
-    else if (static_cast<float>(right) < half)
-      shift -= half - static_cast<float>(right);
-    band.tip += shift * q;
-  }
-  for (int iter = 0; iter <= options.iterations; ++iter) {
-    const cv::Point2f d = band.dir, q = perp(d);
-    int levels = static_cast<int>((to - from) / band.step) + 1;
-    g.assign(static_cast<std::size_t>(levels * width), 0.f);
-    inside.assign(g.size(), 0);
-    int valid_levels = levels;
-    for (int i = 0; i < levels; ++i) {
-      const cv::Point2f c = band.tip + (from + static_cast<float>(i) * band.step) * d;
-      if (!inMask(mask, c)) {  // the centre left the hand: the band ends here
-        valid_levels = i;
-        break;
-      }
-      for (int j = 0; j < width; ++j) {
-        const cv::Point2f p = c + static_cast<float>(j - J) * q;
-        g[i * width + j] = sampleBilinear(grey, p);
-        inside[i * width + j] = inMask(mask, p) ? 1 : 0;
-      }
-    }
-    levels = valid_levels;
-    if (levels < 4) return band;
-    crease.assign(static_cast<std::size_t>(levels * width), 0.f);
-    for (int i = 0; i < levels; ++i)
-      for (int j = k; j + k < width; ++j)
-        crease[i * width + j] =
-            0.5f * (g[i * width + j - k] + g[i * width + j + k]) - g[i * width + j];
-    band.score = (traceBoundary(crease, inside, levels, J, -1, fw, band.left, band.left_free) +
-                  traceBoundary(crease, inside, levels, J, +1, fw, band.right, band.right_free)) /
-                 static_cast<float>(levels);
-    band.s.resize(static_cast<std::size_t>(levels));
-    for (int i = 0; i < levels; ++i) band.s[i] = from + static_cast<float>(i) * band.step;
-    if (iter == options.iterations) break;
-    // Fit the centre line o(s) = a + b s, twice, the second time without outliers.
-    double a = 0.0, b = 0.0;
-    for (int pass = 0; pass < 2; ++pass) {
-      double sw = 0, ss = 0, so = 0, sss = 0, sso = 0;
-      for (int i = 0; i < levels; ++i) {
-        if (band.s[i] > fit_to) break;
-        const double o = 0.5 * (band.left[i] + band.right[i]);
-        if (pass == 1 && std::abs(o - (a + b * band.s[i])) > 0.15 * fw) continue;
-        sw += 1, ss += band.s[i], so += o, sss += band.s[i] * band.s[i], sso += band.s[i] * o;
-      }
-      const double det = sw * sss - ss * ss;
-      if (sw < 3 || std::abs(det) < 1e-9) break;
-      b = (sw * sso - ss * so) / det;
-      a = (so - b * ss) / sw;
-    }
-    b = std::clamp(b, -0.4, 0.4);  // at most about 22 degrees per refit
-    band.tip += static_cast<float>(a) * q;
-    band.dir = normalized(d + static_cast<float>(b) * q);
-    // Never further than max_turn_deg from the initial direction: a band that locks onto the
-    // wrong lines must not carry the finger across its neighbours.
-    const float limit = std::cos(options.max_turn_deg * static_cast<float>(CV_PI) / 180.f);
-    if (dot(band.dir, dir0n) < limit) {
-      const float sgn = cross(dir0n, band.dir) >= 0.f ? 1.f : -1.f;
-      const float ang = sgn * options.max_turn_deg * static_cast<float>(CV_PI) / 180.f;
-      band.dir = {dir0n.x * std::cos(ang) - dir0n.y * std::sin(ang),
-                  dir0n.x * std::sin(ang) + dir0n.y * std::cos(ang)};
-    }
-  }
-  band.valid = true;
+  const BandLayout lay(fw, length, options);
+  centreTip(mask, lay, fw, band);
+  traceFrom(grey, mask, lay, fw, normalized(dir0), options, 0, band);
   return band;
 }
 
@@ -227,12 +267,20 @@ FingerBand traceFingerBandFrom(const cv::Mat& grey, const cv::Mat& mask, cv::Poi
   FingerBandOptions once = options;
   once.iterations = 0;
   float best = -1e9f;
+  FingerBand best_band;
   cv::Point2f best_dir = directions.empty() ? cv::Point2f(0.f, 1.f) : directions.front();
   for (const cv::Point2f& d : directions) {
-    const FingerBand b = traceFingerBand(grey, mask, tip0, d, fw, length, once);
-    if (b.valid && b.score > best) best = b.score, best_dir = d;
+    FingerBand b = traceFingerBand(grey, mask, tip0, d, fw, length, once);
+    if (b.valid && b.score > best) best = b.score, best_dir = d, best_band = std::move(b);
   }
-  return traceFingerBand(grey, mask, tip0, best_dir, fw, length, options);
+  // The best band is its direction's full trace stopped after the first trace: continue it.
+  if (!best_band.valid) return traceFingerBand(grey, mask, tip0, best_dir, fw, length, options);
+  if (options.iterations == 0) return best_band;
+  const BandLayout lay(fw, length, options);
+  best_band.valid = false;
+  refitAxis(lay, fw, normalized(best_dir), options, best_band);
+  traceFrom(grey, mask, lay, fw, normalized(best_dir), options, 1, best_band);
+  return best_band;
 }
 
 cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_index, int window,
@@ -321,7 +369,8 @@ std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Po
   for (int si = 0; si < steps; ++si) {
     float sum = 0.f;
     int n = 0;
-    for (int k = std::max(0, si - half); k <= std::min(steps - 1, si + half); ++k) sum += dark[k], ++n;
+    for (int k = std::max(0, si - half); k <= std::min(steps - 1, si + half); ++k)
+      sum += dark[k], ++n;
     if (sum / static_cast<float>(n) > 0.f) {
       end = si, bright = 0;
     } else if (++bright >= fade && static_cast<float>(si) > 0.3f * fw) {
