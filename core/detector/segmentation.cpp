@@ -102,6 +102,9 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
   const long long chroma_noise =
       std::llround(options.chroma_noise_factor * table.noise_sigma * 1024.0);
 
+  // Bounding box of the changed pixels: outside it the mask stays empty, so the fill and the
+  // connected components below need to look only inside it.
+  int fg_x0 = w, fg_x1 = -1, fg_y0 = -1, fg_y1 = -1;
   for (int y = 0; y < h; ++y) {
     const auto* a = small_bgr.ptr<unsigned char>(y);
     const auto* b = table.image.ptr<unsigned char>(y);
@@ -127,26 +130,48 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
         }
       }
       m[x] = fg ? 255 : 0;
+      if (fg) fg_x0 = std::min(fg_x0, x), fg_x1 = std::max(fg_x1, x), fg_y1 = y;
     }
+    if (fg_y0 < 0 && fg_y1 == y) fg_y0 = y;
   }
 
+  if (fg_y0 < 0) {
+    r.reason = Reason::NoForeground;
+    return r;
+  }
+  // The fill below reaches at most half its window beyond the changed pixels. The region's origin
+  // is even so that the connected components scan the same 2 x 2 blocks as on the whole frame.
+  const int reach = std::max(0, options.fill_median_ksize / 2);
+  const int rx = std::max(0, fg_x0 - reach) & ~1, ry = std::max(0, fg_y0 - reach) & ~1;
+  const cv::Rect changed(rx, ry, std::min(w, fg_x1 + reach + 1) - rx,
+                         std::min(h, fg_y1 + reach + 1) - ry);
+
   // Fill gaps in the hand: a median filter, applied only to dark pixels near the hand (shadowed
-  // skin between fingers, dark skin, hair on a dark table fail the ratio test).
+  // skin between fingers, dark skin, hair on a dark table fail the ratio test). On a 0/255 mask
+  // the k x k median (replicated border) is set exactly where at least (k k + 1) / 2 of the
+  // window is, counted by a box sum; such a pixel always lies near the hand.
   if (options.fill_median_ksize > 1) {
     const int k = options.fill_median_ksize;
-    cv::Mat med, near, dark, grey;
-    cv::medianBlur(r.raw_mask, med, k);
-    cv::dilate(r.raw_mask, near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
-    cv::cvtColor(small_bgr, grey, cv::COLOR_BGR2GRAY);
-    cv::compare(grey, options.fill_dark_level, dark, cv::CMP_LT);
-    cv::bitwise_and(med, near, med);
-    cv::bitwise_and(med, dark, med);
-    cv::bitwise_or(r.raw_mask, med, r.raw_mask);
+    const int need = (k * k + 1) / 2 * 255;
+    cv::Mat count, grey;
+    // The box filter reads the frame around the region (all empty) or replicates its edge, as the
+    // median on the whole frame does.
+    cv::boxFilter(r.raw_mask(changed), count, CV_32S, cv::Size(k, k), cv::Point(-1, -1), false,
+                  cv::BORDER_REPLICATE);
+    cv::cvtColor(small_bgr(changed), grey, cv::COLOR_BGR2GRAY);
+    for (int y = 0; y < changed.height; ++y) {
+      const int* n = count.ptr<int>(y);
+      const auto* g = grey.ptr<unsigned char>(y);
+      auto* m = r.raw_mask.ptr<unsigned char>(changed.y + y) + changed.x;
+      for (int x = 0; x < changed.width; ++x)
+        if (n[x] >= need && g[x] < options.fill_dark_level) m[x] = 255;
+    }
   }
 
   // The hand is the largest coherent object.
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(r.raw_mask, labels, stats, centroids, 8, CV_32S);
+  const int n =
+      cv::connectedComponentsWithStats(r.raw_mask(changed), labels, stats, centroids, 8, CV_32S);
   int best = 0, best_area = 0;
   for (int i = 1; i < n; ++i) {
     const int area = stats.at<int>(i, cv::CC_STAT_AREA);
@@ -166,6 +191,7 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
                stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
   cv::Mat component;
   cv::compare(labels(box), best, component, cv::CMP_EQ);
+  box += changed.tl();
   if (options.refine_boundary) {
     // Between the certain hand (core ratio) and the certain table (well outside anything that
     // changed) lies a band of soft cast shadow, pale nail and mixed pixels. Flooding the colour
