@@ -66,6 +66,7 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
     f.reason = Reason::NoForeground;
     return f;
   }
+  const cv::Point2f mask_main = e1;  // before it is turned towards the fingers
 
   // Which end is the forearm? The object enters from the image edge there.
   const auto runs = borderRuns(contour, w, h);
@@ -197,10 +198,15 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
     }
   }
 
-  cv::Point2f c1, a1, a2;
-  if (!principalAxes(f.hand_mask, c1, a1, a2, f.sd_main, f.sd_minor)) {
-    f.reason = Reason::NoForeground;
-    return f;
+  // Without a wrist cut the hand is the whole mask, whose axes are known.
+  cv::Point2f c1 = c0, a1 = mask_main;
+  f.sd_main = sd1, f.sd_minor = sd2;
+  if (f.wrist_cut) {
+    cv::Point2f a2;
+    if (!principalAxes(f.hand_mask, c1, a1, a2, f.sd_main, f.sd_minor)) {
+      f.reason = Reason::NoForeground;
+      return f;
+    }
   }
   if (dot(a1, e1) < 0) a1 = -a1;
   f.centre = c1;
