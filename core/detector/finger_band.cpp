@@ -19,22 +19,30 @@ float interp(const std::vector<float>& s, const std::vector<float>& v, float at)
   return (1.f - f) * v[i] + f * v[i + 1];
 }
 
+// The boundary's offsets from the axis are kMinOffset..J px: the axis may start off-centre, so a
+// boundary may lie close to it. State m of a boundary is the offset kMinOffset + m.
+constexpr int kMinOffset = 1;
+
 // One boundary of the band by dynamic programming over the levels. `side` is -1 (left) or +1
-// (right). Evidence per level and offset: the crease response inside the hand, a fixed strong
-// response on the last hand sample before the outline, nothing allowed beyond the outline. Moving
-// sideways costs `lambda` per px; a weak pull towards half the expected width keeps the boundary
-// from wandering into the finger where no line is visible.
-float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned char>& inside,
-                    int levels, int J, int side, float fw, std::vector<float>& offset,
+// (right); `edge_at[i]` is the state of the last hand sample before the outline at level i (-1
+// where the band is inside the hand out to J). Evidence per level and offset: the crease response
+// inside the hand, a fixed strong response on the last hand sample before the outline, nothing
+// allowed beyond the outline. Moving sideways costs `lambda` per px; a weak pull towards half the
+// expected width keeps the boundary from wandering into the finger where no line is visible.
+float traceBoundary(const std::vector<float>& crease, const std::vector<int>& edge_at, int levels,
+                    int J, int side, float fw, std::vector<float>& offset,
                     std::vector<unsigned char>& free_edge) {
   const int width = 2 * J + 1;
-  const int jmin = 1;               // the axis may start off-centre: a boundary may lie close to it
-  const int states = J - jmin + 1;  // state m: offset side * (jmin + m)
+  const int jmin = kMinOffset;
+  const int states = J - jmin + 1;
   const float edge_strength = 20.f, lambda = 1.5f, pull = 6.f / fw, crossed_free = 4.f;
   const float expected = 0.5f * fw;
   std::vector<float> score(static_cast<std::size_t>(states)), next(score.size());
   std::vector<int> back(static_cast<std::size_t>(levels * states), 0);
-  std::vector<int> edge_at(static_cast<std::size_t>(levels), -1);
+  // The pull towards half the expected width, per state.
+  std::vector<float> pulled(static_cast<std::size_t>(states));
+  for (int m = 0; m < states; ++m)
+    pulled[m] = pull * std::abs(static_cast<float>(jmin + m) - expected);
   // A boundary is the first line out from the axis: a state beyond a crease at least as strong as
   // its own pays for having crossed it (a neighbour's far edge is not this finger's boundary).
   std::vector<float> crossed(static_cast<std::size_t>(states));
@@ -42,21 +50,12 @@ float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned
     if (edge >= 0 && m > edge) return -1e6f;  // beyond the outline
     const int j = J + side * (jmin + m);
     float e = m == edge ? edge_strength : crease[i * width + j];
-    e -= pull * std::abs(static_cast<float>(jmin + m) - expected);
+    e -= pulled[m];
     e -= std::max(0.f, crossed[m] - crossed_free);
     return e;
   };
   for (int i = 0; i < levels; ++i) {
-    // The first sample outside the hand, going outwards from the centre.
-    int edge = -1;
-    for (int m = 0; m < states; ++m) {
-      const int j = J + side * (jmin + m);
-      if (!inside[i * width + j]) {
-        edge = std::max(0, m - 1);
-        break;
-      }
-    }
-    edge_at[i] = edge;
+    const int edge = edge_at[i];
     // The strongest crease between the axis and each state (excluding the state's own line).
     float strongest = 0.f;
     for (int m = 0; m < states; ++m) {
@@ -64,21 +63,22 @@ float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned
       // A line a few px wide is one line: only what lies more than 2 px inside counts as crossed.
       if (m >= 2) strongest = std::max(strongest, crease[i * width + J + side * (jmin + m - 2)]);
     }
-    for (int m = 0; m < states; ++m) {
-      float best = -1e9f;
-      int arg = m;
-      if (i == 0) {
-        best = 0.f;
-      } else {
-        for (int dm = -1; dm <= 1; ++dm) {
-          const int pm = m + dm;
-          if (pm < 0 || pm >= states) continue;
-          const float v = score[pm] - lambda * static_cast<float>(std::abs(dm));
-          if (v > best) best = v, arg = pm;
-        }
+    int* from = &back[static_cast<std::size_t>(i * states)];
+    if (i == 0) {
+      for (int m = 0; m < states; ++m) next[m] = 0.f + evidence(i, m, edge), from[m] = m;
+    } else {
+      // The best predecessor among m - 1, m, m + 1 (the first of equals), one step sideways
+      // costing lambda.
+      for (int m = 0; m < states; ++m) {
+        float best = -1e9f;
+        int arg = m;
+        if (m > 0 && score[m - 1] - lambda > best) best = score[m - 1] - lambda, arg = m - 1;
+        if (score[m] > best) best = score[m], arg = m;
+        if (m + 1 < states && score[m + 1] - lambda > best)
+          best = score[m + 1] - lambda, arg = m + 1;
+        next[m] = best + evidence(i, m, edge);
+        from[m] = arg;
       }
-      next[m] = best + evidence(i, m, edge);
-      back[i * states + m] = arg;
     }
     score.swap(next);
   }
@@ -170,7 +170,9 @@ bool traceAlongAxis(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& 
   const cv::Point2f d = band.dir, q = perp(d);
   int levels = static_cast<int>((lay.to - lay.from) / band.step) + 1;
   std::vector<float> g(static_cast<std::size_t>(levels * width), 0.f);
-  std::vector<unsigned char> inside(g.size(), 0);
+  // Per level and side: the state of the last hand sample before the first one outside the hand,
+  // going outwards from the centre (-1: none outside).
+  std::vector<int> edge_left(static_cast<std::size_t>(levels), -1), edge_right(edge_left);
   int valid_levels = levels;
   for (int i = 0; i < levels; ++i) {
     const cv::Point2f c = band.tip + (lay.from + static_cast<float>(i) * band.step) * d;
@@ -178,11 +180,16 @@ bool traceAlongAxis(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& 
       valid_levels = i;
       break;
     }
-    for (int j = 0; j < width; ++j) {
-      const cv::Point2f p = c + static_cast<float>(j - J) * q;
-      g[i * width + j] = sampleBilinear(grey, p);
-      inside[i * width + j] = inMask(mask, p) ? 1 : 0;
-    }
+    for (int j = 0; j < width; ++j)
+      g[i * width + j] = sampleBilinear(grey, c + static_cast<float>(j - J) * q);
+    for (const int side : {-1, +1})
+      for (int m = 0; kMinOffset + m <= J; ++m) {
+        const int j = J + side * (kMinOffset + m);
+        if (!inMask(mask, c + static_cast<float>(j - J) * q)) {
+          (side < 0 ? edge_left : edge_right)[i] = std::max(0, m - 1);
+          break;
+        }
+      }
   }
   levels = valid_levels;
   if (levels < 4) return false;
@@ -191,8 +198,8 @@ bool traceAlongAxis(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& 
     for (int j = k; j + k < width; ++j)
       crease[i * width + j] =
           0.5f * (g[i * width + j - k] + g[i * width + j + k]) - g[i * width + j];
-  band.score = (traceBoundary(crease, inside, levels, J, -1, fw, band.left, band.left_free) +
-                traceBoundary(crease, inside, levels, J, +1, fw, band.right, band.right_free)) /
+  band.score = (traceBoundary(crease, edge_left, levels, J, -1, fw, band.left, band.left_free) +
+                traceBoundary(crease, edge_right, levels, J, +1, fw, band.right, band.right_free)) /
                static_cast<float>(levels);
   band.s.resize(static_cast<std::size_t>(levels));
   for (int i = 0; i < levels; ++i) band.s[i] = lay.from + static_cast<float>(i) * band.step;
