@@ -180,8 +180,15 @@ bool traceAlongAxis(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& 
       valid_levels = i;
       break;
     }
-    for (int j = 0; j < width; ++j)
-      g[i * width + j] = sampleBilinear(grey, c + static_cast<float>(j - J) * q);
+    // The samples of a level lie on a segment (monotonic in j even when rounded): when both of its
+    // ends are inside the image, all are.
+    if (bilinearInside(grey, c + static_cast<float>(-J) * q) &&
+        bilinearInside(grey, c + static_cast<float>(J) * q))
+      for (int j = 0; j < width; ++j)
+        g[i * width + j] = sampleBilinearInside(grey, c + static_cast<float>(j - J) * q);
+    else
+      for (int j = 0; j < width; ++j)
+        g[i * width + j] = sampleBilinear(grey, c + static_cast<float>(j - J) * q);
     for (const int side : {-1, +1})
       for (int m = 0; kMinOffset + m <= J; ++m) {
         const int j = J + side * (kMinOffset + m);

@@ -21,20 +21,28 @@ inline cv::Point2f normalized(cv::Point2f a) {
   return n > 0.f ? a * (1.f / n) : cv::Point2f(0.f, 0.f);
 }
 
-// Bilinear sample of a CV_32F image; 0 outside it (where the 2 x 2 neighbourhood leaves it) and
-// for a non-finite `p`.
-inline float sampleBilinear(const cv::Mat& img, cv::Point2f p) {
-  // floor(v) lies in [0, size - 2] exactly when 0 <= v < size - 1; there it is the truncation
-  // (cheaper than std::floor, which SSE2 has no instruction for).
-  if (!(p.x >= 0.f && p.y >= 0.f && p.x < static_cast<float>(img.cols - 1) &&
-        p.y < static_cast<float>(img.rows - 1)))
-    return 0.f;
+// Whether `p` lies where a bilinear sample of `img` reads the image: floor(v) in [0, size - 2] for
+// both coordinates, that is 0 <= v < size - 1 (false for a non-finite `p`).
+inline bool bilinearInside(const cv::Mat& img, cv::Point2f p) {
+  return p.x >= 0.f && p.y >= 0.f && p.x < static_cast<float>(img.cols - 1) &&
+         p.y < static_cast<float>(img.rows - 1);
+}
+
+// Bilinear sample of a CV_32F image at a point where bilinearInside holds (there floor is the
+// truncation, cheaper than std::floor, which SSE2 has no instruction for).
+inline float sampleBilinearInside(const cv::Mat& img, cv::Point2f p) {
   const int x0 = static_cast<int>(p.x), y0 = static_cast<int>(p.y);
   const float fx = p.x - static_cast<float>(x0), fy = p.y - static_cast<float>(y0);
   const float* r0 = img.ptr<float>(y0);
   const float* r1 = img.ptr<float>(y0 + 1);
   return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
          fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+}
+
+// Bilinear sample of a CV_32F image; 0 outside it (where the 2 x 2 neighbourhood leaves it) and
+// for a non-finite `p`.
+inline float sampleBilinear(const cv::Mat& img, cv::Point2f p) {
+  return bilinearInside(img, p) ? sampleBilinearInside(img, p) : 0.f;
 }
 
 // True when the nearest pixel of `p` is set in the CV_8U mask (halves round away from zero, as

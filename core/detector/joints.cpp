@@ -32,12 +32,13 @@ Keypoint kp(cv::Point2f p, float c) {
 // its neighbours at both scales (0.12 and 0.35 finger widths), in units of its own robust spread
 // along the finger, or of a noise floor where that spread is smaller.
 struct CreaseProfile {
-  float from = 0.f, step = 1.f;
+  static constexpr float step = 1.f;  // px between levels
+  float from = 0.f;
   std::vector<float> e;  // normalised evidence per level
   float at(float dist) const {
     const float x = (dist - from) / step;
     // floor(x) + 1 is an index of e exactly when 0 <= x < size - 1 (there floor is truncation).
-    if (!(x >= 0.f && x < static_cast<float>(e.size()) - 1.f)) return 0.f;
+    if (!(x >= 0.f && x < static_cast<float>(static_cast<int>(e.size())) - 1.f)) return 0.f;
     const int i = static_cast<int>(x);
     const float f = x - static_cast<float>(i);
     return (1.f - f) * e[i] + f * e[i + 1];
