@@ -40,7 +40,12 @@ std::vector<std::pair<int, int>> borderRuns(const std::vector<cv::Point>& contou
 
 bool principalAxes(const cv::Mat& mask, cv::Point2f& centre, cv::Point2f& main, cv::Point2f& minor,
                    double& sd_main, double& sd_minor) {
-  const cv::Moments m = cv::moments(mask, true);
+  // The moments of the mask taken as binary: OpenCV's binary mode compares every 32 x 32 tile
+  // with 0 (a costly call per tile) and scales its sums by 1 / 255, which gives back exactly the
+  // sums over a 0/1 image (255 k * fl(1 / 255) rounds to k for every integer k below 2^53).
+  cv::Mat ones;
+  cv::min(mask, 1, ones);
+  const cv::Moments m = cv::moments(ones, false);
   if (m.m00 <= 0) return false;
   centre = {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
   Eigen::Matrix2d cov;

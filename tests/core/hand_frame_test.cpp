@@ -37,6 +37,12 @@ TEST(HandFrame, PrincipalAxesOfAnEllipse) {
   EXPECT_NEAR(dot(main, minor), 0.f, 1e-5f);
   EXPECT_NEAR(sd_main / sd_minor, 3.0, 0.1);  // a uniform ellipse: sd = semi-axis / 2
   EXPECT_FALSE(principalAxes(cv::Mat::zeros(10, 10, CV_8U), c, main, minor, sd_main, sd_minor));
+  // The centre is that of OpenCV's binary moments to the last bit, for any non-zero value.
+  mask.setTo(7, mask);
+  const cv::Moments m = cv::moments(mask, true);
+  ASSERT_TRUE(principalAxes(mask, c, main, minor, sd_main, sd_minor));
+  EXPECT_EQ(c.x, static_cast<float>(m.m10 / m.m00));
+  EXPECT_EQ(c.y, static_cast<float>(m.m01 / m.m00));
 }
 
 TEST(HandFrame, ForearmFromTheEdgeIsCutAtTheWrist) {
