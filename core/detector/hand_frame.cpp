@@ -225,11 +225,9 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
   cv::copyMakeBorder(f.hand_mask(roi), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::Mat dist;
   cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_5);
-  f.distance = cv::Mat::zeros(h, w, CV_32F);
-  dist(cv::Rect(1, 1, roi.width, roi.height)).copyTo(f.distance(roi));
   double maxv = 0;
   cv::Point maxp;
-  cv::minMaxLoc(f.distance(roi), nullptr, &maxv, nullptr, &maxp);
+  cv::minMaxLoc(dist(cv::Rect(1, 1, roi.width, roi.height)), nullptr, &maxv, nullptr, &maxp);
   f.palm_centre = cv::Point2f(maxp + roi.tl());
   f.palm_radius = maxv;
   if (f.palm_radius < 2.0) {

@@ -25,8 +25,7 @@ struct HandFrame {
   cv::Point2f palm_centre;               // centre of the largest circle inside the hand, proc px
   double palm_radius = 0.0;              // its radius, proc px
   cv::Mat hand_mask;                     // CV_8U 0/255, the segmented object without the forearm
-  cv::Mat distance;  // CV_32F distance to the nearest non-hand pixel (hand_mask), proc px
-  std::vector<unsigned char> excluded;  // per contour point: 1 on the image edge or forearm side
+  std::vector<unsigned char> excluded;   // per contour point: 1 on the image edge or forearm side
 };
 
 // `seg` must have found an object. Throws nothing; an undecidable hand gives valid=false with a
