@@ -225,9 +225,14 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
   cv::copyMakeBorder(f.hand_mask(roi), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::Mat dist;
   cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_5);
-  double maxv = 0;
-  cv::Point maxp;
-  cv::minMaxLoc(dist(cv::Rect(1, 1, roi.width, roi.height)), nullptr, &maxv, nullptr, &maxp);
+  // The first maximum in raster order, as cv::minMaxLoc finds it (without its call per row).
+  float maxv = dist.at<float>(1, 1);
+  cv::Point maxp(0, 0);
+  for (int y = 0; y < roi.height; ++y) {
+    const float* row = dist.ptr<float>(y + 1) + 1;
+    for (int x = 0; x < roi.width; ++x)
+      if (row[x] > maxv) maxv = row[x], maxp = {x, y};
+  }
   f.palm_centre = cv::Point2f(maxp + roi.tl());
   f.palm_radius = maxv;
   if (f.palm_radius < 2.0) {
