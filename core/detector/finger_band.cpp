@@ -19,22 +19,30 @@ float interp(const std::vector<float>& s, const std::vector<float>& v, float at)
   return (1.f - f) * v[i] + f * v[i + 1];
 }
 
+// The boundary's offsets from the axis are kMinOffset..J px: the axis may start off-centre, so a
+// boundary may lie close to it. State m of a boundary is the offset kMinOffset + m.
+constexpr int kMinOffset = 1;
+
 // One boundary of the band by dynamic programming over the levels. `side` is -1 (left) or +1
-// (right). Evidence per level and offset: the crease response inside the hand, a fixed strong
-// response on the last hand sample before the outline, nothing allowed beyond the outline. Moving
-// sideways costs `lambda` per px; a weak pull towards half the expected width keeps the boundary
-// from wandering into the finger where no line is visible.
-float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned char>& inside,
-                    int levels, int J, int side, float fw, std::vector<float>& offset,
+// (right); `edge_at[i]` is the state of the last hand sample before the outline at level i (-1
+// where the band is inside the hand out to J). Evidence per level and offset: the crease response
+// inside the hand, a fixed strong response on the last hand sample before the outline, nothing
+// allowed beyond the outline. Moving sideways costs `lambda` per px; a weak pull towards half the
+// expected width keeps the boundary from wandering into the finger where no line is visible.
+float traceBoundary(const std::vector<float>& crease, const std::vector<int>& edge_at, int levels,
+                    int J, int side, float fw, std::vector<float>& offset,
                     std::vector<unsigned char>& free_edge) {
   const int width = 2 * J + 1;
-  const int jmin = 1;               // the axis may start off-centre: a boundary may lie close to it
-  const int states = J - jmin + 1;  // state m: offset side * (jmin + m)
+  const int jmin = kMinOffset;
+  const int states = J - jmin + 1;
   const float edge_strength = 20.f, lambda = 1.5f, pull = 6.f / fw, crossed_free = 4.f;
   const float expected = 0.5f * fw;
   std::vector<float> score(static_cast<std::size_t>(states)), next(score.size());
   std::vector<int> back(static_cast<std::size_t>(levels * states), 0);
-  std::vector<int> edge_at(static_cast<std::size_t>(levels), -1);
+  // The pull towards half the expected width, per state.
+  std::vector<float> pulled(static_cast<std::size_t>(states));
+  for (int m = 0; m < states; ++m)
+    pulled[m] = pull * std::abs(static_cast<float>(jmin + m) - expected);
   // A boundary is the first line out from the axis: a state beyond a crease at least as strong as
   // its own pays for having crossed it (a neighbour's far edge is not this finger's boundary).
   std::vector<float> crossed(static_cast<std::size_t>(states));
@@ -42,21 +50,12 @@ float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned
     if (edge >= 0 && m > edge) return -1e6f;  // beyond the outline
     const int j = J + side * (jmin + m);
     float e = m == edge ? edge_strength : crease[i * width + j];
-    e -= pull * std::abs(static_cast<float>(jmin + m) - expected);
+    e -= pulled[m];
     e -= std::max(0.f, crossed[m] - crossed_free);
     return e;
   };
   for (int i = 0; i < levels; ++i) {
-    // The first sample outside the hand, going outwards from the centre.
-    int edge = -1;
-    for (int m = 0; m < states; ++m) {
-      const int j = J + side * (jmin + m);
-      if (!inside[i * width + j]) {
-        edge = std::max(0, m - 1);
-        break;
-      }
-    }
-    edge_at[i] = edge;
+    const int edge = edge_at[i];
     // The strongest crease between the axis and each state (excluding the state's own line).
     float strongest = 0.f;
     for (int m = 0; m < states; ++m) {
@@ -64,21 +63,22 @@ float traceBoundary(const std::vector<float>& crease, const std::vector<unsigned
       // A line a few px wide is one line: only what lies more than 2 px inside counts as crossed.
       if (m >= 2) strongest = std::max(strongest, crease[i * width + J + side * (jmin + m - 2)]);
     }
-    for (int m = 0; m < states; ++m) {
-      float best = -1e9f;
-      int arg = m;
-      if (i == 0) {
-        best = 0.f;
-      } else {
-        for (int dm = -1; dm <= 1; ++dm) {
-          const int pm = m + dm;
-          if (pm < 0 || pm >= states) continue;
-          const float v = score[pm] - lambda * static_cast<float>(std::abs(dm));
-          if (v > best) best = v, arg = pm;
-        }
+    int* from = &back[static_cast<std::size_t>(i * states)];
+    if (i == 0) {
+      for (int m = 0; m < states; ++m) next[m] = 0.f + evidence(i, m, edge), from[m] = m;
+    } else {
+      // The best predecessor among m - 1, m, m + 1 (the first of equals), one step sideways
+      // costing lambda.
+      for (int m = 0; m < states; ++m) {
+        float best = -1e9f;
+        int arg = m;
+        if (m > 0 && score[m - 1] - lambda > best) best = score[m - 1] - lambda, arg = m - 1;
+        if (score[m] > best) best = score[m], arg = m;
+        if (m + 1 < states && score[m + 1] - lambda > best)
+          best = score[m + 1] - lambda, arg = m + 1;
+        next[m] = best + evidence(i, m, edge);
+        from[m] = arg;
       }
-      next[m] = best + evidence(i, m, edge);
-      back[i * states + m] = arg;
     }
     score.swap(next);
   }
@@ -118,106 +118,160 @@ float FingerBand::medianWidth(float from, float to) const {
   return w[w.size() / 2];
 }
 
+namespace {
+
+// Sizes of a finger's band, from the expected finger width and length (see traceFingerBand).
+struct BandLayout {
+  int J = 0, width = 0;  // samples across: offsets -J..J px
+  int k = 0;             // crease half-width, px
+  float from = 0.f, to = 0.f, fit_to = 0.f;
+  BandLayout(float fw, float length, const FingerBandOptions& options)
+      : J(std::max(3, static_cast<int>(std::ceil(1.0f * fw)))),
+        width(2 * J + 1),
+        k(std::max(1, static_cast<int>(std::lround(0.08f * fw)))),
+        from(options.from_fw * fw),
+        to(std::max(from + 4.f, options.to_fw * fw)),
+        fit_to(std::max(from + 3.f, std::min(options.fit_to_fw * fw, length))) {}
+};
+
+// Moves `band.tip` across the axis so that the first level starts inside the finger. A tip on the
+// outer corner of a cap (a touching finger's) puts the first level's centre near the outline:
+// start half a finger width inside it (or in the middle of a narrower run).
+void centreTip(const cv::Mat& mask, const BandLayout& lay, float fw, FingerBand& band) {
+  const int J = lay.J;
+  const cv::Point2f q = perp(band.dir), c = band.tip + lay.from * band.dir;
+  int j0 = 0;
+  if (!inMask(mask, c))
+    for (int j = 1; j <= J && j0 == 0; ++j)
+      j0 = inMask(mask, c + static_cast<float>(j) * q)   ? j
+           : inMask(mask, c - static_cast<float>(j) * q) ? -j
+                                                         : 0;
+  const cv::Point2f c0 = c + static_cast<float>(j0) * q;
+  int left = 0, right = 0;
+  while (left < J && inMask(mask, c0 - static_cast<float>(left + 1) * q)) ++left;
+  while (right < J && inMask(mask, c0 + static_cast<float>(right + 1) * q)) ++right;
+  const float half = 0.5f * fw;
+  float shift = static_cast<float>(j0);
+  if (static_cast<float>(left + right) < fw)
+    shift += 0.5f * static_cast<float>(right - left);
+  else if (static_cast<float>(left) < half)
+    shift += half - static_cast<float>(left);
+  else if (static_cast<float>(right) < half)
+    shift -= half - static_cast<float>(right);
+  band.tip += shift * q;
+}
+
+// One trace along the current axis: samples the levels, traces both boundaries and sets the
+// band's levels, boundaries and score. False (the band untouched) when the centre leaves the hand
+// within 4 levels.
+bool traceAlongAxis(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& lay, float fw,
+                    FingerBand& band) {
+  const int J = lay.J, width = lay.width, k = lay.k;
+  const cv::Point2f d = band.dir, q = perp(d);
+  int levels = static_cast<int>((lay.to - lay.from) / band.step) + 1;
+  std::vector<float> g(static_cast<std::size_t>(levels * width), 0.f);
+  // Per level and side: the state of the last hand sample before the first one outside the hand,
+  // going outwards from the centre (-1: none outside).
+  std::vector<int> edge_left(static_cast<std::size_t>(levels), -1), edge_right(edge_left);
+  int valid_levels = levels;
+  for (int i = 0; i < levels; ++i) {
+    const cv::Point2f c = band.tip + (lay.from + static_cast<float>(i) * band.step) * d;
+    if (!inMask(mask, c)) {  // the centre left the hand: the band ends here
+      valid_levels = i;
+      break;
+    }
+    // The samples of a level lie on a segment (monotonic in j even when rounded): when both of its
+    // ends are inside the image, all are.
+    if (bilinearInside(grey, c + static_cast<float>(-J) * q) &&
+        bilinearInside(grey, c + static_cast<float>(J) * q))
+      for (int j = 0; j < width; ++j)
+        g[i * width + j] = sampleBilinearInside(grey, c + static_cast<float>(j - J) * q);
+    else
+      for (int j = 0; j < width; ++j)
+        g[i * width + j] = sampleBilinear(grey, c + static_cast<float>(j - J) * q);
+    for (const int side : {-1, +1})
+      for (int m = 0; kMinOffset + m <= J; ++m) {
+        const int j = J + side * (kMinOffset + m);
+        if (!inMask(mask, c + static_cast<float>(j - J) * q)) {
+          (side < 0 ? edge_left : edge_right)[i] = std::max(0, m - 1);
+          break;
+        }
+      }
+  }
+  levels = valid_levels;
+  if (levels < 4) return false;
+  std::vector<float> crease(static_cast<std::size_t>(levels * width), 0.f);
+  for (int i = 0; i < levels; ++i)
+    for (int j = k; j + k < width; ++j)
+      crease[i * width + j] =
+          0.5f * (g[i * width + j - k] + g[i * width + j + k]) - g[i * width + j];
+  band.score = (traceBoundary(crease, edge_left, levels, J, -1, fw, band.left, band.left_free) +
+                traceBoundary(crease, edge_right, levels, J, +1, fw, band.right, band.right_free)) /
+               static_cast<float>(levels);
+  band.s.resize(static_cast<std::size_t>(levels));
+  for (int i = 0; i < levels; ++i) band.s[i] = lay.from + static_cast<float>(i) * band.step;
+  return true;
+}
+
+// Corrects the band's axis by the centre line of its last trace, within max_turn_deg of `dir0n`
+// (the initial direction, unit).
+void refitAxis(const BandLayout& lay, float fw, cv::Point2f dir0n, const FingerBandOptions& options,
+               FingerBand& band) {
+  const cv::Point2f d = band.dir, q = perp(d);
+  const int levels = static_cast<int>(band.s.size());
+  // Fit the centre line o(s) = a + b s, twice, the second time without outliers.
+  double a = 0.0, b = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    double sw = 0, ss = 0, so = 0, sss = 0, sso = 0;
+    for (int i = 0; i < levels; ++i) {
+      if (band.s[i] > lay.fit_to) break;
+      const double o = 0.5 * (band.left[i] + band.right[i]);
+      if (pass == 1 && std::abs(o - (a + b * band.s[i])) > 0.15 * fw) continue;
+      sw += 1, ss += band.s[i], so += o, sss += band.s[i] * band.s[i], sso += band.s[i] * o;
+    }
+    const double det = sw * sss - ss * ss;
+    if (sw < 3 || std::abs(det) < 1e-9) break;
+    b = (sw * sso - ss * so) / det;
+    a = (so - b * ss) / sw;
+  }
+  b = std::clamp(b, -0.4, 0.4);  // at most about 22 degrees per refit
+  band.tip += static_cast<float>(a) * q;
+  band.dir = normalized(d + static_cast<float>(b) * q);
+  // Never further than max_turn_deg from the initial direction: a band that locks onto the
+  // wrong lines must not carry the finger across its neighbours.
+  const float limit = std::cos(options.max_turn_deg * static_cast<float>(CV_PI) / 180.f);
+  if (dot(band.dir, dir0n) < limit) {
+    const float sgn = cross(dir0n, band.dir) >= 0.f ? 1.f : -1.f;
+    const float ang = sgn * options.max_turn_deg * static_cast<float>(CV_PI) / 180.f;
+    band.dir = {dir0n.x * std::cos(ang) - dir0n.y * std::sin(ang),
+                dir0n.x * std::sin(ang) + dir0n.y * std::cos(ang)};
+  }
+}
+
+// Traces `band` from trace number `first` on to options.iterations, refitting the axis between
+// traces; valid when every trace found the band.
+void traceFrom(const cv::Mat& grey, const cv::Mat& mask, const BandLayout& lay, float fw,
+               cv::Point2f dir0n, const FingerBandOptions& options, int first, FingerBand& band) {
+  for (int iter = first;; ++iter) {
+    if (!traceAlongAxis(grey, mask, lay, fw, band)) return;
+    if (iter == options.iterations) break;
+    refitAxis(lay, fw, dir0n, options, band);
+  }
+  band.valid = true;
+}
+
+}  // namespace
+
 FingerBand traceFingerBand(const cv::Mat& grey, const cv::Mat& mask, cv::Point2f tip0,
                            cv::Point2f dir0, float fw, float length,
                            const FingerBandOptions& options) {
   FingerBand band;
   band.tip = tip0;
   band.dir = normalized(dir0);
-  const cv::Point2f dir0n = band.dir;
   if (fw < 4.f || grey.empty() || mask.empty()) return band;
-  const int J = std::max(3, static_cast<int>(std::ceil(1.0f * fw)));
-  const int width = 2 * J + 1;
-  const int k = std::max(1, static_cast<int>(std::lround(0.08f * fw)));  // crease half-width, px
-  const float from = options.from_fw * fw;
-  const float to = std::max(from + 4.f, options.to_fw * fw);
-  const float fit_to = std::max(from + 3.f, std::min(options.fit_to_fw * fw, length));
-  std::vector<float> g, crease;
-  std::vector<unsigned char> inside;
-  {
-    // A tip on the outer corner of a cap (a touching finger's) puts the first level's centre near
-    // the outline: start half a finger width inside it (or in the middle of a narrower run).
-    const cv::Point2f q = perp(band.dir), c = band.tip + from * band.dir;
-    int j0 = 0;
-    if (!inMask(mask, c))
-      for (int j = 1; j <= J && j0 == 0; ++j)
-        j0 = inMask(mask, c + static_cast<float>(j) * q)   ? j
-             : inMask(mask, c - static_cast<float>(j) * q) ? -j
-                                                           : 0;
-    const cv::Point2f c0 = c + static_cast<float>(j0) * q;
-    int left = 0, right = 0;
-    while (left < J && inMask(mask, c0 - static_cast<float>(left + 1) * q)) ++left;
-    while (right < J && inMask(mask, c0 + static_cast<float>(right + 1) * q)) ++right;
-    const float half = 0.5f * fw;
-    float shift = static_cast<float>(j0);
-    if (static_cast<float>(left + right) < fw)
-      shift += 0.5f * static_cast<float>(right - left);
-    else if (static_cast<float>(left) < half)
-      shift += half - static_cast<float>(left);
-    else if (static_cast<float>(right) < half)
-      shift -= half - static_cast<float>(right);
-    band.tip += shift * q;
-  }
-  for (int iter = 0; iter <= options.iterations; ++iter) {
-    const cv::Point2f d = band.dir, q = perp(d);
-    int levels = static_cast<int>((to - from) / band.step) + 1;
-    g.assign(static_cast<std::size_t>(levels * width), 0.f);
-    inside.assign(g.size(), 0);
-    int valid_levels = levels;
-    for (int i = 0; i < levels; ++i) {
-      const cv::Point2f c = band.tip + (from + static_cast<float>(i) * band.step) * d;
-      if (!inMask(mask, c)) {  // the centre left the hand: the band ends here
-        valid_levels = i;
-        break;
-      }
-      for (int j = 0; j < width; ++j) {
-        const cv::Point2f p = c + static_cast<float>(j - J) * q;
-        g[i * width + j] = sampleBilinear(grey, p);
-        inside[i * width + j] = inMask(mask, p) ? 1 : 0;
-      }
-    }
-    levels = valid_levels;
-    if (levels < 4) return band;
-    crease.assign(static_cast<std::size_t>(levels * width), 0.f);
-    for (int i = 0; i < levels; ++i)
-      for (int j = k; j + k < width; ++j)
-        crease[i * width + j] =
-            0.5f * (g[i * width + j - k] + g[i * width + j + k]) - g[i * width + j];
-    band.score = (traceBoundary(crease, inside, levels, J, -1, fw, band.left, band.left_free) +
-                  traceBoundary(crease, inside, levels, J, +1, fw, band.right, band.right_free)) /
-                 static_cast<float>(levels);
-    band.s.resize(static_cast<std::size_t>(levels));
-    for (int i = 0; i < levels; ++i) band.s[i] = from + static_cast<float>(i) * band.step;
-    if (iter == options.iterations) break;
-    // Fit the centre line o(s) = a + b s, twice, the second time without outliers.
-    double a = 0.0, b = 0.0;
-    for (int pass = 0; pass < 2; ++pass) {
-      double sw = 0, ss = 0, so = 0, sss = 0, sso = 0;
-      for (int i = 0; i < levels; ++i) {
-        if (band.s[i] > fit_to) break;
-        const double o = 0.5 * (band.left[i] + band.right[i]);
-        if (pass == 1 && std::abs(o - (a + b * band.s[i])) > 0.15 * fw) continue;
-        sw += 1, ss += band.s[i], so += o, sss += band.s[i] * band.s[i], sso += band.s[i] * o;
-      }
-      const double det = sw * sss - ss * ss;
-      if (sw < 3 || std::abs(det) < 1e-9) break;
-      b = (sw * sso - ss * so) / det;
-      a = (so - b * ss) / sw;
-    }
-    b = std::clamp(b, -0.4, 0.4);  // at most about 22 degrees per refit
-    band.tip += static_cast<float>(a) * q;
-    band.dir = normalized(d + static_cast<float>(b) * q);
-    // Never further than max_turn_deg from the initial direction: a band that locks onto the
-    // wrong lines must not carry the finger across its neighbours.
-    const float limit = std::cos(options.max_turn_deg * static_cast<float>(CV_PI) / 180.f);
-    if (dot(band.dir, dir0n) < limit) {
-      const float sgn = cross(dir0n, band.dir) >= 0.f ? 1.f : -1.f;
-      const float ang = sgn * options.max_turn_deg * static_cast<float>(CV_PI) / 180.f;
-      band.dir = {dir0n.x * std::cos(ang) - dir0n.y * std::sin(ang),
-                  dir0n.x * std::sin(ang) + dir0n.y * std::cos(ang)};
-    }
-  }
-  band.valid = true;
+  const BandLayout lay(fw, length, options);
+  centreTip(mask, lay, fw, band);
+  traceFrom(grey, mask, lay, fw, normalized(dir0), options, 0, band);
   return band;
 }
 
@@ -227,12 +281,20 @@ FingerBand traceFingerBandFrom(const cv::Mat& grey, const cv::Mat& mask, cv::Poi
   FingerBandOptions once = options;
   once.iterations = 0;
   float best = -1e9f;
+  FingerBand best_band;
   cv::Point2f best_dir = directions.empty() ? cv::Point2f(0.f, 1.f) : directions.front();
   for (const cv::Point2f& d : directions) {
-    const FingerBand b = traceFingerBand(grey, mask, tip0, d, fw, length, once);
-    if (b.valid && b.score > best) best = b.score, best_dir = d;
+    FingerBand b = traceFingerBand(grey, mask, tip0, d, fw, length, once);
+    if (b.valid && b.score > best) best = b.score, best_dir = d, best_band = std::move(b);
   }
-  return traceFingerBand(grey, mask, tip0, best_dir, fw, length, options);
+  // The best band is its direction's full trace stopped after the first trace: continue it.
+  if (!best_band.valid) return traceFingerBand(grey, mask, tip0, best_dir, fw, length, options);
+  if (options.iterations == 0) return best_band;
+  const BandLayout lay(fw, length, options);
+  best_band.valid = false;
+  refitAxis(lay, fw, normalized(best_dir), options, best_band);
+  traceFrom(grey, mask, lay, fw, normalized(best_dir), options, 1, best_band);
+  return best_band;
 }
 
 cv::Point2f distalEndOnAxis(const std::vector<cv::Point2f>& contour, int near_index, int window,
@@ -321,7 +383,8 @@ std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Po
   for (int si = 0; si < steps; ++si) {
     float sum = 0.f;
     int n = 0;
-    for (int k = std::max(0, si - half); k <= std::min(steps - 1, si + half); ++k) sum += dark[k], ++n;
+    for (int k = std::max(0, si - half); k <= std::min(steps - 1, si + half); ++k)
+      sum += dark[k], ++n;
     if (sum / static_cast<float>(n) > 0.f) {
       end = si, bright = 0;
     } else if (++bright >= fade && static_cast<float>(si) > 0.3f * fw) {

@@ -40,7 +40,12 @@ std::vector<std::pair<int, int>> borderRuns(const std::vector<cv::Point>& contou
 
 bool principalAxes(const cv::Mat& mask, cv::Point2f& centre, cv::Point2f& main, cv::Point2f& minor,
                    double& sd_main, double& sd_minor) {
-  const cv::Moments m = cv::moments(mask, true);
+  // The moments of the mask taken as binary: OpenCV's binary mode compares every 32 x 32 tile
+  // with 0 (a costly call per tile) and scales its sums by 1 / 255, which gives back exactly the
+  // sums over a 0/1 image (255 k * fl(1 / 255) rounds to k for every integer k below 2^53).
+  cv::Mat ones;
+  cv::min(mask, 1, ones);
+  const cv::Moments m = cv::moments(ones, false);
   if (m.m00 <= 0) return false;
   centre = {static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00)};
   Eigen::Matrix2d cov;
@@ -66,6 +71,7 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
     f.reason = Reason::NoForeground;
     return f;
   }
+  const cv::Point2f mask_main = e1;  // before it is turned towards the fingers
 
   // Which end is the forearm? The object enters from the image edge there.
   const auto runs = borderRuns(contour, w, h);
@@ -197,10 +203,15 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
     }
   }
 
-  cv::Point2f c1, a1, a2;
-  if (!principalAxes(f.hand_mask, c1, a1, a2, f.sd_main, f.sd_minor)) {
-    f.reason = Reason::NoForeground;
-    return f;
+  // Without a wrist cut the hand is the whole mask, whose axes are known.
+  cv::Point2f c1 = c0, a1 = mask_main;
+  f.sd_main = sd1, f.sd_minor = sd2;
+  if (f.wrist_cut) {
+    cv::Point2f a2;
+    if (!principalAxes(f.hand_mask, c1, a1, a2, f.sd_main, f.sd_minor)) {
+      f.reason = Reason::NoForeground;
+      return f;
+    }
   }
   if (dot(a1, e1) < 0) a1 = -a1;
   f.centre = c1;
@@ -214,11 +225,14 @@ HandFrame estimateHandFrame(const SegmentationResult& seg, const HandFrameOption
   cv::copyMakeBorder(f.hand_mask(roi), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::Mat dist;
   cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_5);
-  f.distance = cv::Mat::zeros(h, w, CV_32F);
-  dist(cv::Rect(1, 1, roi.width, roi.height)).copyTo(f.distance(roi));
-  double maxv = 0;
-  cv::Point maxp;
-  cv::minMaxLoc(f.distance(roi), nullptr, &maxv, nullptr, &maxp);
+  // The first maximum in raster order, as cv::minMaxLoc finds it (without its call per row).
+  float maxv = dist.at<float>(1, 1);
+  cv::Point maxp(0, 0);
+  for (int y = 0; y < roi.height; ++y) {
+    const float* row = dist.ptr<float>(y + 1) + 1;
+    for (int x = 0; x < roi.width; ++x)
+      if (row[x] > maxv) maxv = row[x], maxp = {x, y};
+  }
   f.palm_centre = cv::Point2f(maxp + roi.tl());
   f.palm_radius = maxv;
   if (f.palm_radius < 2.0) {
