@@ -343,9 +343,24 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     FingerResult& fr = out.fingers[0];
     const cv::Point2f tip0 = tg.tips[0];
     const float tw = kThumbWidthOfMiddle * fw;
-    const double web = cv::norm(tg.gaps[0] - tip0);
-    const cv::Point2f base = 0.5f * (tg.gaps[0] + outlineAtDistance(tg, tg.tip_at[0], -s, web));
-    const cv::Point2f dir0 = normalized(base - tip0);
+    double web = cv::norm(tg.gaps[0] - tip0);
+    cv::Point2f dir0;
+    if (web >= options.thumb_ip_fw * fw) {
+      const cv::Point2f base = 0.5f * (tg.gaps[0] + outlineAtDistance(tg, tg.tip_at[0], -s, web));
+      dir0 = normalized(base - tip0);
+    } else {
+      // The web between thumb and index lies beyond the thumb's IP (at about its MCP's level). A
+      // notch nearer the tip than the IP is not that web: the thumb lies along the index
+      // (adducted), touching it, and the notch is only where its cap parts from the index. The
+      // midpoint between that notch and the outline opposite points across the thumb into the
+      // index, and the bands traced from it carry the MCP onto the index. The thumb's outer side
+      // is always the hand's free outline and runs along its axis: that outline gives the
+      // direction, and the band is fitted over the thumb's typical length instead.
+      const cv::Point2f a = outlineAtDistance(tg, tg.tip_at[0], -s, 0.8 * tw);
+      const cv::Point2f b = outlineAtDistance(tg, tg.tip_at[0], -s, 2.2 * tw);
+      dir0 = cv::norm(b - a) > 0.5f * tw ? normalized(b - a) : -frame.axis_main;
+      web = options.thumb_mcp_fw * fw;
+    }
     FingerBandOptions distal;
     distal.from_fw = 0.5f, distal.to_fw = 2.0f, distal.fit_to_fw = 1.6f, distal.max_turn_deg = 25.f;
     const FingerBand bd =

@@ -183,5 +183,29 @@ TEST(Joints, ThumbJointsLieOnItsCentreLine) {
   EXPECT_GT(t.width_px, 0.9 * h.fw);
 }
 
+TEST(Joints, AdductedThumbKeepsItsMcpOnTheThumb) {
+  // The thumb lies along the index, touching it: the notch between them is at the thumb's cap,
+  // not at its web. The thumb's joints must stay on the thumb, its MCP on the radial side of the
+  // index's, the two fingers not crossing; for both hands.
+  for (bool right : {true, false}) {
+    SyntheticHandOptions o;
+    o.thumb_adducted = true;
+    o.fingers_touch = true;  // the long fingers closed too, as on those photos
+    o.right_hand = right;
+    const auto h = drawSyntheticHand(o);
+    const DetectionResult r = Detector().detect(h.image);
+    ASSERT_TRUE(r.hasJoints()) << (right ? "right" : "left");
+    const FingerResult& t = r.fingers[0];
+    const FingerResult& i = r.fingers[1];
+    EXPECT_LT(cv::norm(t.pip.pos - h.pip[0]) / h.fw, 0.5) << (right ? "right" : "left");
+    EXPECT_LT(cv::norm(t.mcp.pos - h.mcp[0]) / h.fw, 0.6) << (right ? "right" : "left");
+    // Radial side: the thumb's MCP on the same side of the index's axis as the thumb's tip.
+    const cv::Point2f ia = i.tip.pos - i.mcp.pos;
+    EXPECT_GT(cross(ia, t.mcp.pos - i.mcp.pos) * cross(ia, t.tip.pos - i.mcp.pos), 0.f)
+        << (right ? "right" : "left");
+    EXPECT_TRUE(r.reasons.empty()) << (right ? "right" : "left") << ": " << r.reasons.size();
+  }
+}
+
 }  // namespace
 }  // namespace fj::core

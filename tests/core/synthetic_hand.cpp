@@ -144,8 +144,15 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
   }
   // Thumb: out to the side and down from the palm's corner; tip-to-IP 1.37 FW, tip-to-MCP 2.7 FW.
   {
-    const cv::Point2f dl = unit(48.0);
-    const cv::Point2f mcp_local(fw * 2.2f, fw * -1.7f);
+    // Adducted: along the index, its axis 1.055 FW from the index's (the sum of their half
+    // widths) so that the two touch from the thumb's tip into the palm, its MCP 0.6 FW proximal of
+    // the index's (as labelled on the adducted thumbs of the 11k photos).
+    const double thumb_angle = o.thumb_adducted ? angle[0] : 48.0;
+    const cv::Point2f dl = unit(thumb_angle);
+    const cv::Point2f mcp_local =
+        o.thumb_adducted ? cv::Point2f(fw * mcp_x[0], fw * mcp_y[0]) - 0.6f * fw * dl +
+                               0.5f * (width[0] + 1.15f) * fw * cv::Point2f(dl.y, -dl.x)
+                         : cv::Point2f(fw * 2.2f, fw * -1.7f);
     const cv::Point2f tip_local = mcp_local + fw * 2.7f * dl;
     const cv::Point2f ip_local = tip_local - fw * 1.37f * dl;
     h.mcp[0] = P(mcp_local.x, mcp_local.y);
@@ -156,6 +163,15 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
     drawCapsule(img, h.mcp[0] - 1.3f * fw * d, h.tip[0] - 0.5f * w * d, w, skin);
     drawCapsule(h.mask, h.mcp[0] - 1.3f * fw * d, h.tip[0] - 0.5f * w * d, w, cv::Scalar(255));
     h.gap[0] = P(fw * (palm_right + 0.1f), fw * -0.5f);
+    if (o.thumb_adducted) {
+      // The crease where thumb and index touch, from near the thumb's tip into the palm.
+      const cv::Point2f q = perpOf(d);
+      const cv::Point2f to_index = h.mcp[1] - h.mcp[0];
+      const float towards = to_index.x * q.x + to_index.y * q.y > 0.f ? 0.5f : -0.5f;
+      const cv::Point2f side = towards * w * q;
+      line16(img, h.mcp[0] + side - 1.0f * fw * d, h.tip[0] + side - 0.6f * fw * d, separation, 1);
+      h.gap[0] = h.tip[0] + side - 0.6f * fw * d;
+    }
   }
   // Webs: on the palm's edge between neighbouring long fingers.
   for (int g = 1; g < 4; ++g) {
@@ -165,7 +181,8 @@ SyntheticHand drawSyntheticHand(const SyntheticHandOptions& o) {
   // Knuckle creases: two lines across the PIP, one across the DIP (and the IP of the thumb).
   if (o.creases) {
     for (int f = 0; f < 5; ++f) {
-      const cv::Point2f d = f == 0 ? D(unit(48.0)) : D(unit(angle[f - 1]));
+      const cv::Point2f d =
+          f == 0 ? D(unit(o.thumb_adducted ? angle[0] : 48.0)) : D(unit(angle[f - 1]));
       const cv::Point2f q = perpOf(d);
       const float w = f == 0 ? 1.15f * fw : fw * width[f - 1];
       const float half = 0.32f * w;

@@ -26,6 +26,8 @@ struct SyntheticHandOptions {
   double crease_offset_fw = 0.0;     // the middle finger's PIP (creases and truth) moved towards
                                      // the palm by this many FW from its proportionate place
   bool little_finger = true;         // false: drawn without its little finger
+  bool thumb_adducted = false;       // thumb parallel to the index and touching it along its
+                                     // length (a crease between them), its tip short of the index's
 };
 
 struct SyntheticHand {
