@@ -336,35 +336,31 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   }
 
   // Thumb: two bands, as the thumb bends at its IP joint (by up to about 25 degrees in the
-  // labels). The distal band starts from the tip towards the thumb's base (between the web and the
-  // outline on the outer side as far from the tip); the IP lies on its creases near the expected
-  // distance; the proximal band continues from the IP and carries the MCP.
+  // labels). The distal band starts from the tip along the thumb's outer outline; the IP lies on
+  // its creases near the expected distance; the proximal band continues from the IP and carries
+  // the MCP.
   {
     FingerResult& fr = out.fingers[0];
     const cv::Point2f tip0 = tg.tips[0];
     const float tw = kThumbWidthOfMiddle * fw;
-    double web = cv::norm(tg.gaps[0] - tip0);
-    cv::Point2f dir0;
-    if (web >= options.thumb_ip_fw * fw) {
-      const cv::Point2f base = 0.5f * (tg.gaps[0] + outlineAtDistance(tg, tg.tip_at[0], -s, web));
-      dir0 = normalized(base - tip0);
-    } else {
-      // The web between thumb and index lies beyond the thumb's IP (at about its MCP's level). A
-      // notch nearer the tip than the IP is not that web: the thumb lies along the index
-      // (adducted), touching it, and the notch is only where its cap parts from the index. The
-      // midpoint between that notch and the outline opposite points across the thumb into the
-      // index, and the bands traced from it carry the MCP onto the index. The thumb's outer side
-      // is always the hand's free outline and runs along its axis: that outline gives the
-      // direction, and the band is fitted over the thumb's typical length instead.
-      const cv::Point2f a = outlineAtDistance(tg, tg.tip_at[0], -s, 0.8 * tw);
-      const cv::Point2f b = outlineAtDistance(tg, tg.tip_at[0], -s, 2.2 * tw);
-      dir0 = cv::norm(b - a) > 0.5f * tw ? normalized(b - a) : -frame.axis_main;
-      web = options.thumb_mcp_fw * fw;
-    }
+    // The thumb's direction from its outer side, the hand's free outline from 0.8 to 2.2 thumb
+    // widths from the tip (about IP to MCP), which runs along the thumb's axis whatever its pose.
+    // Not from the thumb-index notch: only on a widely abducted thumb is that notch its web at the
+    // level of its base. On a thumb lying along the index (adducted, touching it) the notch is
+    // where the cap parts from the index, beside the tip; on a half-abducted one the web lies
+    // beside the proximal phalanx. Aiming at the midpoint between notch and opposite outline then
+    // points across the thumb into the index, and the bands traced from there carry the thumb's
+    // IP and MCP onto the index (the fingers_cross rejections on the 11k photos). The band is
+    // fitted over the thumb's typical tip-to-MCP length, as the notch gives no length either.
+    const cv::Point2f outer_a = outlineAtDistance(tg, tg.tip_at[0], -s, 0.8 * tw);
+    const cv::Point2f outer_b = outlineAtDistance(tg, tg.tip_at[0], -s, 2.2 * tw);
+    const cv::Point2f dir0 =
+        cv::norm(outer_b - outer_a) > 0.5f * tw ? normalized(outer_b - outer_a) : -frame.axis_main;
+    const float thumb_length = static_cast<float>(options.thumb_mcp_fw) * fw;
     FingerBandOptions distal;
     distal.from_fw = 0.5f, distal.to_fw = 2.0f, distal.fit_to_fw = 1.6f, distal.max_turn_deg = 25.f;
     const FingerBand bd =
-        traceFingerBand(grey, frame.hand_mask, tip0, dir0, tw, static_cast<float>(web), distal);
+        traceFingerBand(grey, frame.hand_mask, tip0, dir0, tw, thumb_length, distal);
     cv::Point2f tip = tip0, d = dir0;
     if (bd.valid) {
       d = bd.dir;
