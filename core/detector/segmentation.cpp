@@ -16,6 +16,25 @@ int processingScale(int frame_width, const SegmentationOptions& options) {
   return std::max(1, static_cast<int>(std::lround(ratio)));
 }
 
+namespace {
+
+// One output row of decimate(): dst[3 x + c] = mean_of[sum of the scale column sums of channel c
+// in block x]. S is the block width when known at compile time, 0 for `scale`.
+template <int S>
+void blockMeansRow(const unsigned short* column_sum, const unsigned char* mean_of, int w, int scale,
+                   unsigned char* dst) {
+  const int n = S > 0 ? S : scale;
+  const unsigned short* block = column_sum;
+  for (int x = 0; x < w; ++x, block += 3 * n, dst += 3)
+    for (int c = 0; c < 3; ++c) {
+      int sum = 0;
+      for (int j = 0; j < n; ++j) sum += block[3 * j + c];
+      dst[c] = mean_of[static_cast<std::size_t>(sum)];
+    }
+}
+
+}  // namespace
+
 cv::Mat decimate(const cv::Mat& bgr, int scale) {
   if (scale <= 1) return bgr;
   CV_Assert(bgr.type() == CV_8UC3 && scale <= 16);  // 16 x 16 x 255 still fits 16 bits
@@ -47,13 +66,13 @@ cv::Mat decimate(const cv::Mat& bgr, int scale) {
         column_sum[i] = static_cast<unsigned short>(column_sum[i] + src[i]);
     }
     auto* dst = out.ptr<unsigned char>(y);
-    const unsigned short* block = column_sum.data();
-    for (int x = 0; x < w; ++x, block += 3 * scale, dst += 3)
-      for (int c = 0; c < 3; ++c) {
-        int sum = 0;
-        for (int j = 0; j < scale; ++j) sum += block[3 * j + c];
-        dst[c] = mean_of[static_cast<std::size_t>(sum)];
-      }
+    // The usual factors with the block width known to the compiler (the sums unrolled).
+    if (scale == 3)  // 1024 and 1280 px wide frames
+      blockMeansRow<3>(column_sum.data(), mean_of.data(), w, scale, dst);
+    else if (scale == 5)  // 1920 px
+      blockMeansRow<5>(column_sum.data(), mean_of.data(), w, scale, dst);
+    else
+      blockMeansRow<0>(column_sum.data(), mean_of.data(), w, scale, dst);
   }
   return out;
 }
