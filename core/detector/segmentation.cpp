@@ -141,11 +141,13 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
         const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
         if (sa >= chroma_min_sum && sb >= chroma_min_sum) {
           const long long lim = std::max(chroma_k * sb, chroma_noise) * sa;
-          for (int c = 0; c < 3 && !fg; ++c) {
-            const long long d =
-                static_cast<long long>(a[c] + off) * sb - static_cast<long long>(b[c] + off) * sa;
-            fg = std::abs(d) * 1024 > lim;
-          }
+          auto d = [&](int c) {
+            return static_cast<long long>(a[c] + off) * sb -
+                   static_cast<long long>(b[c] + off) * sa;
+          };
+          // The three channels' d sum to Sa Sb - Sb Sa = 0: the third is minus the other two.
+          const long long d0 = d(0), d1 = d(1);
+          fg = std::max({std::abs(d0), std::abs(d1), std::abs(d0 + d1)}) * 1024 > lim;
         }
       }
       m[x] = fg ? 255 : 0;
