@@ -45,27 +45,28 @@ float traceBoundary(const std::vector<float>& crease, const std::vector<int>& ed
     pulled[m] = pull * std::abs(static_cast<float>(jmin + m) - expected);
   // A boundary is the first line out from the axis: a state beyond a crease at least as strong as
   // its own pays for having crossed it (a neighbour's far edge is not this finger's boundary).
-  std::vector<float> crossed(static_cast<std::size_t>(states));
-  auto evidence = [&](int i, int m, int edge) {
-    if (edge >= 0 && m > edge) return -1e6f;  // beyond the outline
-    const int j = J + side * (jmin + m);
-    float e = m == edge ? edge_strength : crease[i * width + j];
-    e -= pulled[m];
-    e -= std::max(0.f, crossed[m] - crossed_free);
-    return e;
-  };
+  std::vector<float> evidence(static_cast<std::size_t>(states));
   for (int i = 0; i < levels; ++i) {
     const int edge = edge_at[i];
+    const float* row = &crease[static_cast<std::size_t>(i * width + J)];
     // The strongest crease between the axis and each state (excluding the state's own line).
     float strongest = 0.f;
     for (int m = 0; m < states; ++m) {
-      crossed[m] = strongest;
+      const float crossed = strongest;
       // A line a few px wide is one line: only what lies more than 2 px inside counts as crossed.
-      if (m >= 2) strongest = std::max(strongest, crease[i * width + J + side * (jmin + m - 2)]);
+      if (m >= 2) strongest = std::max(strongest, row[side * (jmin + m - 2)]);
+      if (edge >= 0 && m > edge) {  // beyond the outline
+        evidence[m] = -1e6f;
+        continue;
+      }
+      float e = m == edge ? edge_strength : row[side * (jmin + m)];
+      e -= pulled[m];
+      e -= std::max(0.f, crossed - crossed_free);
+      evidence[m] = e;
     }
     int* from = &back[static_cast<std::size_t>(i * states)];
     if (i == 0) {
-      for (int m = 0; m < states; ++m) next[m] = 0.f + evidence(i, m, edge), from[m] = m;
+      for (int m = 0; m < states; ++m) next[m] = 0.f + evidence[m], from[m] = m;
     } else {
       // The best predecessor among m - 1, m, m + 1 (the first of equals), one step sideways
       // costing lambda.
@@ -76,7 +77,7 @@ float traceBoundary(const std::vector<float>& crease, const std::vector<int>& ed
         if (score[m] > best) best = score[m], arg = m;
         if (m + 1 < states && score[m + 1] - lambda > best)
           best = score[m + 1] - lambda, arg = m + 1;
-        next[m] = best + evidence(i, m, edge);
+        next[m] = best + evidence[m];
         from[m] = arg;
       }
     }
