@@ -62,7 +62,12 @@ CreaseProfile creaseProfile(const cv::Mat& grey, cv::Point2f tip, cv::Point2f di
     const cv::Point2f c = tip + (p.from + p.step * static_cast<float>(i)) * dir;
     float sum = 0.f;
     int cnt = 0;
-    for (float t = -hw; t <= hw; t += 1.f, ++cnt) sum += sampleBilinear(grey, c + t * q);
+    // Each coordinate of c + t q is monotonic in t: when both ends of [-hw, hw] are inside the
+    // image, every sample is.
+    if (bilinearInside(grey, c + (-hw) * q) && bilinearInside(grey, c + hw * q))
+      for (float t = -hw; t <= hw; t += 1.f, ++cnt) sum += sampleBilinearInside(grey, c + t * q);
+    else
+      for (float t = -hw; t <= hw; t += 1.f, ++cnt) sum += sampleBilinear(grey, c + t * q);
     m[i] = sum / static_cast<float>(std::max(1, cnt));
   }
   const int d1 = std::max(1, static_cast<int>(std::lround(0.12f * fw / p.step)));
