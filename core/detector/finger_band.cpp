@@ -331,10 +331,18 @@ std::vector<cv::Point2f> traceWeb(const cv::Mat& grey, cv::Point2f start, cv::Po
   const int width = 2 * J + 1;
   const cv::Point2f u = normalized(dir), q = perp(u);
   std::vector<float> g(static_cast<std::size_t>(steps * width));
-  for (int si = 0; si < steps; ++si)
-    for (int j = 0; j < width; ++j)
-      g[si * width + j] =
-          sampleBilinear(grey, start + static_cast<float>(si) * u + static_cast<float>(j - J) * q);
+  for (int si = 0; si < steps; ++si) {
+    const cv::Point2f c = start + static_cast<float>(si) * u;
+    float* row = &g[static_cast<std::size_t>(si * width)];
+    // As in a band level: when both ends of the step's samples are inside the image, all are.
+    if (bilinearInside(grey, c + static_cast<float>(-J) * q) &&
+        bilinearInside(grey, c + static_cast<float>(J) * q))
+      for (int j = 0; j < width; ++j)
+        row[j] = sampleBilinearInside(grey, c + static_cast<float>(j - J) * q);
+    else
+      for (int j = 0; j < width; ++j)
+        row[j] = sampleBilinear(grey, c + static_cast<float>(j - J) * q);
+  }
   // Darkest continuous line: minimise the summed grey level, one px sideways per step at most.
   const float lambda = 3.f;
   std::vector<float> cost(static_cast<std::size_t>(width)), next(cost.size());
