@@ -16,6 +16,25 @@ int processingScale(int frame_width, const SegmentationOptions& options) {
   return std::max(1, static_cast<int>(std::lround(ratio)));
 }
 
+namespace {
+
+// One output row of decimate(): dst[3 x + c] = mean_of[sum of the scale column sums of channel c
+// in block x]. S is the block width when known at compile time, 0 for `scale`.
+template <int S>
+void blockMeansRow(const unsigned short* column_sum, const unsigned char* mean_of, int w, int scale,
+                   unsigned char* dst) {
+  const int n = S > 0 ? S : scale;
+  const unsigned short* block = column_sum;
+  for (int x = 0; x < w; ++x, block += 3 * n, dst += 3)
+    for (int c = 0; c < 3; ++c) {
+      int sum = 0;
+      for (int j = 0; j < n; ++j) sum += block[3 * j + c];
+      dst[c] = mean_of[static_cast<std::size_t>(sum)];
+    }
+}
+
+}  // namespace
+
 cv::Mat decimate(const cv::Mat& bgr, int scale) {
   if (scale <= 1) return bgr;
   CV_Assert(bgr.type() == CV_8UC3 && scale <= 16);  // 16 x 16 x 255 still fits 16 bits
@@ -47,13 +66,13 @@ cv::Mat decimate(const cv::Mat& bgr, int scale) {
         column_sum[i] = static_cast<unsigned short>(column_sum[i] + src[i]);
     }
     auto* dst = out.ptr<unsigned char>(y);
-    const unsigned short* block = column_sum.data();
-    for (int x = 0; x < w; ++x, block += 3 * scale, dst += 3)
-      for (int c = 0; c < 3; ++c) {
-        int sum = 0;
-        for (int j = 0; j < scale; ++j) sum += block[3 * j + c];
-        dst[c] = mean_of[static_cast<std::size_t>(sum)];
-      }
+    // The usual factors with the block width known to the compiler (the sums unrolled).
+    if (scale == 3)  // 1024 and 1280 px wide frames
+      blockMeansRow<3>(column_sum.data(), mean_of.data(), w, scale, dst);
+    else if (scale == 5)  // 1920 px
+      blockMeansRow<5>(column_sum.data(), mean_of.data(), w, scale, dst);
+    else
+      blockMeansRow<0>(column_sum.data(), mean_of.data(), w, scale, dst);
   }
   return out;
 }
@@ -122,11 +141,13 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
         const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
         if (sa >= chroma_min_sum && sb >= chroma_min_sum) {
           const long long lim = std::max(chroma_k * sb, chroma_noise) * sa;
-          for (int c = 0; c < 3 && !fg; ++c) {
-            const long long d =
-                static_cast<long long>(a[c] + off) * sb - static_cast<long long>(b[c] + off) * sa;
-            fg = std::abs(d) * 1024 > lim;
-          }
+          auto d = [&](int c) {
+            return static_cast<long long>(a[c] + off) * sb -
+                   static_cast<long long>(b[c] + off) * sa;
+          };
+          // The three channels' d sum to Sa Sb - Sb Sa = 0: the third is minus the other two.
+          const long long d0 = d(0), d1 = d(1);
+          fg = std::max({std::abs(d0), std::abs(d1), std::abs(d0 + d1)}) * 1024 > lim;
         }
       }
       m[x] = fg ? 255 : 0;
