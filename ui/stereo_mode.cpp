@@ -59,6 +59,9 @@ StereoMode::StereoMode(MainWindow& window)
   dock_->setObjectName(QStringLiteral("View3dDock"));
   dock_->setWidget(box);
   window.addModeDock(dock_, Qt::BottomDockWidgetArea);
+  // Without a stereo calibration there is nothing to show in 3D: the dock appears when one is
+  // loaded (View > 3D view opens it at any time; the window's saved layout is restored after this).
+  dock_->hide();
 
   load_ = window.sourceMenu()->addAction(QString(), this, [this] {
     QSettings settings;
@@ -113,6 +116,7 @@ StereoMode::StereoMode(MainWindow& window)
       legend_->clearState();
     }
 #endif
+    if (loaded) dock_->show();
     export_->setEnabled(loaded);
     robot_frame_->setEnabled(loaded);
     if (robot_dialog_) robot_dialog_->close();  // it edits the calibration it was opened on

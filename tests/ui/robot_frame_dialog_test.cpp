@@ -3,6 +3,7 @@
 // saved into the calibration file, used by the pipeline and by the exported targets.
 #include <Eigen/Geometry>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -235,11 +236,13 @@ class RobotFrameDialogTest : public QObject {
     ui::StereoMode* mode = w.stereoMode();
     QVERIFY(mode);
     QVERIFY(!mode->robotFrameAction()->isEnabled());
+    QVERIFY(mode->dock()->isHidden());  // no calibration: no 3D view
     QVERIFY(w.toolsMenu()->actions().contains(mode->robotFrameAction()));
     const QString path = dir_.filePath("window_calibration.yaml");
     calibration_.save(path.toStdString());
     mode->loadCalibrationFile(path);
     QVERIFY(mode->robotFrameAction()->isEnabled());
+    QVERIFY(!mode->dock()->isHidden());  // a calibration brings the 3D view
 
     ui::RobotFrameDialog* d = mode->openRobotFrameDialog();
     QVERIFY(d);
