@@ -92,6 +92,11 @@ struct RigidTransformIssue {
 };
 RigidTransformIssue rigidTransformIssue(const Eigen::Matrix4d& T);
 
+// T applied to the point p (mm): R p + t.
+inline Eigen::Vector3d transformPoint(const Eigen::Matrix4d& T, const Eigen::Vector3d& p) {
+  return T.topLeftCorner<3, 3>() * p + T.topRightCorner<3, 1>();
+}
+
 // Checks a 4x4 rigid transform; throws Error(InvalidCalibration, subject, "key '<key>': why").
 void checkRigidTransform(const Eigen::Matrix4d& T, const std::string& subject,
                          const std::string& key);

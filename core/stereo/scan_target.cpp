@@ -97,9 +97,7 @@ std::vector<ScanTarget> computeTargets(const std::vector<StereoJoint>& joints,
 }
 
 void setTableToRobot(StereoResult& result, const Eigen::Matrix4d& table_to_robot) {
-  for (StereoJoint& j : result.joints)
-    j.robot_mm =
-        table_to_robot.topLeftCorner<3, 3>() * j.table_mm + table_to_robot.topRightCorner<3, 1>();
+  for (StereoJoint& j : result.joints) j.robot_mm = transformPoint(table_to_robot, j.table_mm);
   for (ScanTarget& t : result.targets) t.probe_to_robot = table_to_robot * t.probe_to_table;
 }
 

@@ -16,10 +16,6 @@ Eigen::Vector2d toEigen(cv::Point2f p) {
   return {p.x, p.y};
 }
 
-Eigen::Vector3d transformPoint(const Eigen::Matrix4d& T, const Eigen::Vector3d& p) {
-  return T.topLeftCorner<3, 3>() * p + T.topRightCorner<3, 1>();
-}
-
 bool accepted(const DetectionResult& r) {
   return r.status == Status::Detected;
 }

@@ -30,9 +30,6 @@ json matrix(const Eigen::Matrix4d& m) {
   }
   return rows;
 }
-Eigen::Vector3d point(const Eigen::Matrix4d& T, const Eigen::Vector3d& p) {
-  return T.topLeftCorner<3, 3>() * p + T.topRightCorner<3, 1>();
-}
 Eigen::Vector3d direction(const Eigen::Matrix4d& T, const Eigen::Vector3d& d) {
   return T.topLeftCorner<3, 3>() * d;
 }
@@ -76,8 +73,8 @@ json targetToJson(const ScanTarget& t, const Eigen::Matrix4d& table_to_robot,
   j["usable"] = t.usable;
   j["joint_table_mm"] = vec(t.joint_table_mm);
   j["contact_table_mm"] = vec(t.contact_table_mm);
-  j["joint_robot_mm"] = vec(point(table_to_robot, t.joint_table_mm));
-  j["contact_robot_mm"] = vec(point(table_to_robot, t.contact_table_mm));
+  j["joint_robot_mm"] = vec(transformPoint(table_to_robot, t.joint_table_mm));
+  j["contact_robot_mm"] = vec(transformPoint(table_to_robot, t.contact_table_mm));
   j["direction_table"] = vec(t.direction_table, 1e-5);
   j["axis_table"] = vec(t.axis_table, 1e-5);
   j["normal_table"] = vec(t.normal_table, 1e-5);
@@ -205,8 +202,8 @@ std::string robotTargetsMessage(const StereoResult& r, const Eigen::Matrix4d& ta
     e["finger"] = std::string(toString(t.finger));
     e["joint"] = jointKindName(t.finger, t.kind);
     e["usable"] = t.usable;
-    e["position"] = vec(point(table_to_robot, t.contact_table_mm));
-    e["joint_position"] = vec(point(table_to_robot, t.joint_table_mm));
+    e["position"] = vec(transformPoint(table_to_robot, t.contact_table_mm));
+    e["joint_position"] = vec(transformPoint(table_to_robot, t.joint_table_mm));
     e["direction"] = vec(direction(table_to_robot, t.direction_table), 1e-5);
     e["axis"] = vec(direction(table_to_robot, t.axis_table), 1e-5);
     e["normal"] = vec(direction(table_to_robot, t.normal_table), 1e-5);
