@@ -266,8 +266,7 @@ BoardView StereoGenerator::board(int index, BoardKind kind) const {
     bool ok = true;
     for (const PinholeCamera* cam : {&calibration_.left, &calibration_.right})
       for (const auto& p : outline) {
-        const Eigen::Vector3d q =
-            T.topLeftCorner<3, 3>() * Eigen::Vector3d(p.x(), p.y(), 0.0) + T.topRightCorner<3, 1>();
+        const Eigen::Vector3d q = transformPoint(T, Eigen::Vector3d(p.x(), p.y(), 0.0));
         const auto px = cam->project(q);
         ok = ok && px && px->x() > 8 && px->y() > 8 && px->x() < cam->image_size.width - 9 &&
              px->y() < cam->image_size.height - 9;
