@@ -156,6 +156,10 @@
         <translation>Tommelfinger: spids til MCP langs midterlinjen</translation>
     </message>
     <message>
+        <source>How far the web between two long fingers is followed beyond the outline&apos;s notch, along the dark slit or crease between them (0 = the web is the notch)</source>
+        <translation>Hvor langt svømmehuden mellem to lange fingre følges ud over omridsets hak, langs den mørke spalte eller fure mellem dem (0 = svømmehuden er hakket)</translation>
+    </message>
+    <message>
         <source>Reject implausible hands</source>
         <translation>Afvis usandsynlige hænder</translation>
     </message>

@@ -156,6 +156,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>How far the web between two long fingers is followed beyond the outline&apos;s notch, along the dark slit or crease between them (0 = the web is the notch)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Reject implausible hands</source>
         <translation type="unfinished"></translation>
     </message>

@@ -68,6 +68,10 @@ namespace {
     QT_TRANSLATE_NOOP("DetectorOptions", "MCP beyond the level of its open gaps"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Thumb: tip to IP along its centre line"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Thumb: tip to MCP along its centre line"),
+    QT_TRANSLATE_NOOP("DetectorOptions",
+                      "How far the web between two long fingers is followed beyond the outline's "
+                      "notch, along the dark slit or crease between them (0 = the web is the "
+                      "notch)"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Reject implausible hands"),
     QT_TRANSLATE_NOOP("DetectorOptions", "How far outside the hand area a joint may lie"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Neighbouring MCP joints closer than this overlap"),

@@ -36,6 +36,7 @@ struct EvalArgs {
   bool sequence = false;
   bool no_plots = false;
   int worst = 10;
+  std::vector<std::string> split_by;  // extra per-image label fields to split the results by
   std::filesystem::path report_dir;
 };
 int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err);

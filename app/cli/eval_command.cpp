@@ -37,6 +37,7 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
   config.verify = !args.no_verify;
   config.boxes = args.boxes;
   config.subjects = args.subjects;
+  config.split_by = args.split_by;
   config.backgrounds_dir = args.backgrounds_dir;
   config.sequence = args.sequence;
   config.worst_count = args.worst;

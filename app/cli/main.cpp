@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
               "The images are one sequence of a still hand (file-name order): report jitter");
   e->add_flag("--no-plots", eval.no_plots, "Do not draw the PNG plots");
   e->add_option("--worst", eval.worst, "How many worst frames get an overlay (default 10)");
+  e->add_option("--split-by", eval.split_by,
+                "Also split the results by this per-image field of the labels (repeatable; e.g. "
+                "mcp_annotators; arrays are joined with +)");
   e->add_option("--report", eval.report_dir,
                 "Output folder for report.json, per_joint.csv, report.md and plots")
       ->required();

@@ -133,6 +133,9 @@ const std::vector<ParameterInfo>& table() {
                "Thumb: tip to IP along its centre line"),
       FJ_PARAM(joints.thumb_mcp_fw, "joints.thumb_mcp_fw", T::Real, 0.6, 8.0, "FW",
                "Thumb: tip to MCP along its centre line"),
+      FJ_PARAM(joints.web_trace_fw, "joints.web_trace_fw", T::Real, 0.0, 8.0, "FW",
+               "How far the web between two long fingers is followed beyond the outline's notch, "
+               "along the dark slit or crease between them (0 = the web is the notch)"),
       // Verification
       FJ_BOOL(verification.enabled, "verification.enabled", "Reject implausible hands"),
       FJ_PARAM(verification.joint_outside_tolerance_fw, "verification.joint_outside_tolerance_fw",

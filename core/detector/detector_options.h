@@ -86,6 +86,8 @@ struct JointOptions {
                                // PIP moves onto the creases within about 3.5 times this (0 = off)
   double thumb_ip_fw = 1.37;   // thumb tip->IP along its centre line, FW
   double thumb_mcp_fw = 2.70;  // thumb tip->MCP along its centre line, FW
+  double web_trace_fw = 5.0;   // how far a web between long fingers is followed beyond the
+                               // outline's notch, FW (0: the web is the notch)
 };
 
 // Plausibility of the detected hand. Finger lengths are tip-to-MCP distances of the detected

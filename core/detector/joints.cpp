@@ -228,7 +228,10 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
   for (int g = 1; g < kGapCount; ++g) {
     const cv::Point2f start = tg.contour[tg.gap_at[g]];
     const cv::Point2f u = normalized(axes[g].dir + axes[g + 1].dir);
-    out.web_paths[g] = traceWeb(grey, start, u, fw0, 5.f * fw0);
+    out.web_paths[g] =
+        options.web_trace_fw > 0.0
+            ? traceWeb(grey, start, u, fw0, static_cast<float>(options.web_trace_fw) * fw0)
+            : std::vector<cv::Point2f>{start};
     out.gaps[g] = out.web_paths[g].back();
   }
   for (int f = 1; f < kFingerCount; ++f) {

@@ -181,6 +181,10 @@ EvalSummary summarise(const std::vector<ImageEval>& images, const SummaryOptions
       g.accepted = static_cast<int>(std::count_if(members.begin(), members.end(),
                                                   [](const ImageEval* m) { return m->accepted; }));
       g.points = summarisePoints(key + "=" + value, members);
+      for (std::string_view kind : pointKinds()) {
+        PointSummary p = summarisePoints(std::string(kind), members, -1, kind);
+        if (p.labelled > 0) g.per_kind.push_back(std::move(p));
+      }
       s.splits.push_back(std::move(g));
     }
   };
@@ -198,6 +202,18 @@ EvalSummary summarise(const std::vector<ImageEval>& images, const SummaryOptions
       const auto it = im.flags.find(name);
       if (it == im.flags.end()) return std::nullopt;
       return std::string(it->second ? "true" : "false");
+    });
+  std::vector<std::string> field_names;
+  for (const ImageEval* im : labelled)
+    for (const auto& [name, value] : im->fields)
+      if (std::find(field_names.begin(), field_names.end(), name) == field_names.end())
+        field_names.push_back(name);
+  std::sort(field_names.begin(), field_names.end());
+  for (const std::string& name : field_names)
+    split("field:" + name, [&](const ImageEval& im) -> std::optional<std::string> {
+      const auto it = im.fields.find(name);
+      if (it == im.fields.end()) return std::nullopt;
+      return it->second;
     });
 
   for (const ImageEval* im : labelled) {

@@ -41,6 +41,7 @@ struct ImageEval {
   bool in_labels = false;
   std::optional<std::string> subject_id, hand, table;
   std::map<std::string, bool> flags;  // boolean per-image fields of the labels, e.g. motion_blur
+  std::map<std::string, std::string> fields;  // the values of the requested split fields
   bool moving =
       false;  // flagged as moving: motion_blur == true, fully_inside == false or moving == true
   std::string background;         // the empty-table frame used; empty when estimated
@@ -83,11 +84,12 @@ struct PointSummary {
 };
 
 struct SplitSummary {
-  std::string key;    // "subject", "hand", "table" or "flag:<name>"
+  std::string key;    // "subject", "hand", "table", "flag:<name>" or "field:<name>"
   std::string value;  // e.g. "left"; "true"/"false" for flags
   int images = 0;     // evaluated images with labels
   int accepted = 0;
-  PointSummary points;  // all points of those images
+  PointSummary points;                 // all points of those images
+  std::vector<PointSummary> per_kind;  // mcp, pip, dip, tip, gap: those labelled
 };
 
 struct VerificationSummary {

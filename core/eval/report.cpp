@@ -303,6 +303,14 @@ json reportJson(const EvalRun& run, const ReportFiles& files) {
                                  {"detected", g.points.detected},
                                  {"detection_rate", num(g.points.detection_rate)},
                                  {"d", statsJson(g.points.d)}});
+    json kinds = json::object();
+    for (const auto& k : g.per_kind)
+      kinds[k.name] = json{{"labelled", k.labelled},
+                           {"detected", k.detected},
+                           {"detection_rate", num(k.detection_rate)},
+                           {"d", statsJson(k.d)},
+                           {"w", statsJson(k.w)}};
+    splits[g.key].back()["per_kind"] = kinds;
   }
   j["splits"] = splits;
   j["handedness"] = json{
@@ -513,13 +521,38 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
   pointTable(kinds);
 
   if (!s.splits.empty()) {
-    o << "## Splits\n\n| Split | Images | Accepted | Detected points | <= 0.5 FW | d median (FW) "
-         "|\n"
-         "|---|---|---|---|---|---|\n";
-    for (const auto& g : s.splits)
+    // Per kind: the share within 0.5 FW and the mean signed error along the finger (a bias, e.g.
+    // of one annotator's convention against another's).
+    std::vector<std::string> split_kinds;
+    for (std::string_view k : pointKinds())
+      for (const auto& g : s.splits)
+        if (std::any_of(g.per_kind.begin(), g.per_kind.end(),
+                        [&](const PointSummary& p) { return p.name == k; })) {
+          split_kinds.emplace_back(k);
+          break;
+        }
+    o << "## Splits\n\nPer kind: the share within 0.5 FW, and the mean signed error along the "
+         "finger "
+         "(w, FW; for gaps along the hand's main axis).\n\n"
+         "| Split | Images | Accepted | Detected points | <= 0.5 FW | d median (FW) |";
+    for (const auto& k : split_kinds) o << " " << k << " <= 0.5 FW | " << k << " w mean |";
+    o << "\n|---|---|---|---|---|---|";
+    for (std::size_t i = 0; i < split_kinds.size(); ++i) o << "---|---|";
+    o << "\n";
+    for (const auto& g : s.splits) {
       o << "| " << g.key << " = " << g.value << " | " << g.images << " | " << g.accepted << " | "
         << g.points.detected << " of " << g.points.labelled << " | " << pct(g.points.d.within_0_5fw)
-        << " | " << md(g.points.d.median_abs_fw, 3) << " |\n";
+        << " | " << md(g.points.d.median_abs_fw, 3) << " |";
+      for (const auto& k : split_kinds) {
+        const auto it = std::find_if(g.per_kind.begin(), g.per_kind.end(),
+                                     [&](const PointSummary& p) { return p.name == k; });
+        if (it == g.per_kind.end() || it->detected == 0)
+          o << " - | - |";
+        else
+          o << " " << pct(it->d.within_0_5fw) << " | " << md(it->w.fw.mean, 2) << " |";
+      }
+      o << "\n";
+    }
     o << "\n";
   }
 

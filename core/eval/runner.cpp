@@ -17,6 +17,30 @@ bool truthy(const nlohmann::ordered_json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_boolean() && j[key].get<bool>();
 }
 
+// The value of a per-image labels field as a split value: strings as they are, numbers as written,
+// arrays of them joined with "+" (e.g. the annotators of an image); nullopt when the image lacks
+// the field or it is null. Throws for objects, which cannot be split by.
+std::optional<std::string> splitValue(const ImageLabels& lab, const std::string& name) {
+  const nlohmann::ordered_json* v = nullptr;
+  if (lab.extra_image.contains(name))
+    v = &lab.extra_image.at(name);
+  else if (lab.extra_annotation.contains(name))
+    v = &lab.extra_annotation.at(name);
+  if (!v || v->is_null()) return std::nullopt;
+  auto scalar = [&](const nlohmann::ordered_json& x) -> std::string {
+    if (x.is_string()) return x.get<std::string>();
+    if (x.is_number() || x.is_boolean()) return x.dump();
+    throw Error(ErrorCode::InvalidOptions, "--split-by " + name,
+                "image " + lab.file_name + " has " +
+                    (x.is_object() ? "an object" : "a nested array") +
+                    " there; a split needs a string, number or boolean, or an array of them");
+  };
+  if (!v->is_array()) return scalar(*v);
+  std::string out;
+  for (const auto& x : *v) out += (out.empty() ? "" : "+") + scalar(x);
+  return out.empty() ? std::string("(none)") : out;
+}
+
 void requireFolder(const fs::path& p, const std::string& what) {
   std::error_code ec;
   if (!fs::exists(p, ec))
@@ -77,6 +101,37 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
       config.sequence || truthy(run.labels.extra_top, "sequence") ||
       (run.labels.extra_top.contains("info") && truthy(run.labels.extra_top["info"], "sequence"));
 
+  // The split fields: subject, hand and table (parsed fields) and booleans (flags) are split by
+  // anyway; any other field must exist in some image, so that a misspelt name is not a silent
+  // no-op.
+  std::vector<std::string> split_fields;
+  for (const std::string& name : config.split_by) {
+    if (name == "subject_id" || name == "hand" || name == "table" ||
+        std::find(split_fields.begin(), split_fields.end(), name) != split_fields.end())
+      continue;
+    for (const char* parsed :
+         {"id", "file_name", "width", "height", "background", "finger_width_px", "gaps",
+          "fingertip_boxes", "finger_width_line", "notes", "keypoints", "absent_keypoints",
+          "num_keypoints", "image_id", "category_id"})
+      if (name == parsed)
+        throw Error(ErrorCode::InvalidOptions, "--split-by " + name,
+                    "the evaluation reads this field as data (points, sizes, files), it is not a "
+                    "category; split by a field such as the annotators of each image");
+    bool found = false, all_bool = true;
+    for (const ImageLabels& lab : run.labels.images) {
+      for (const auto* obj : {&lab.extra_image, &lab.extra_annotation})
+        if (obj->contains(name) && !obj->at(name).is_null()) {
+          found = true;
+          all_bool = all_bool && obj->at(name).is_boolean();
+        }
+      splitValue(lab, name);  // throws for values that cannot split
+    }
+    if (!found)
+      throw Error(ErrorCode::InvalidOptions, "--split-by " + name,
+                  "no image of " + config.labels.string() + " has this field");
+    if (!all_bool) split_fields.push_back(name);
+  }
+
   // The images: the labels' first, then those only in the boxes file.
   std::set<std::string> listed;
   bool label_boxes = false;
@@ -89,6 +144,8 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
     im.table = lab.table;
     for (auto it = lab.extra_image.begin(); it != lab.extra_image.end(); ++it)
       if (it.value().is_boolean()) im.flags[it.key()] = it.value().get<bool>();
+    for (const std::string& name : split_fields)
+      if (const auto v = splitValue(lab, name)) im.fields[name] = *v;
     const auto flag = [&](const char* k) {
       return im.flags.count(k) ? std::optional<bool>(im.flags[k]) : std::nullopt;
     };

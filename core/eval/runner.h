@@ -28,6 +28,9 @@ struct EvalConfig {
   bool sequence = false;  // the images are one sequence of a still hand: report jitter. Also
                           // switched on by "sequence": true in the labels' top level or its info
   int worst_count = 10;
+  // Per-image fields of the labels to split the results by besides subject, hand and table (e.g.
+  // "mcp_annotators"): a string, number or boolean, or an array of them (joined with "+").
+  std::vector<std::string> split_by;
 };
 
 struct EvalRun {

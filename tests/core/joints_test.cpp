@@ -207,5 +207,29 @@ TEST(Joints, AdductedThumbKeepsItsMcpOnTheThumb) {
   }
 }
 
+TEST(Joints, WebTraceLengthZeroKeepsTheNotch) {
+  // Touching long fingers: the webs are followed along their creases beyond the outline's notch;
+  // with joints.web_trace_fw = 0 each web is the notch itself.
+  SyntheticHandOptions o;
+  o.fingers_touch = true;
+  const auto h = drawSyntheticHand(o);
+  const DetectionResult traced = Detector().detect(h.image);
+  ASSERT_TRUE(traced.hasJoints());
+  DetectorOptions opt;
+  opt.joints.web_trace_fw = 0.0;
+  const DetectionResult notch = Detector(opt).detect(h.image);
+  ASSERT_TRUE(notch.hasJoints());
+  std::size_t longest = 0;
+  for (int g = 1; g < kGapCount; ++g) {
+    ASSERT_EQ(notch.gap_splits[g].size(), 1u) << g;
+    EXPECT_EQ(notch.gaps[g].pos, notch.gap_splits[g].front()) << g;
+    // Both start from the same notch; the traced web lies beyond it, towards the wrist.
+    ASSERT_FALSE(traced.gap_splits[g].empty());
+    EXPECT_LT(cv::norm(traced.gap_splits[g].front() - notch.gaps[g].pos), 1e-3) << g;
+    longest = std::max(longest, traced.gap_splits[g].size());
+  }
+  EXPECT_GT(longest, 3u);  // some web was followed along its crease
+}
+
 }  // namespace
 }  // namespace fj::core

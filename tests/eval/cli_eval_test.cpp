@@ -148,6 +148,61 @@ TEST(CliEval, GlobalBackgroundNoVerifyAndNoPlots) {
   EXPECT_NE(r.out.find("evaluated 1 of 1 images"), std::string::npos) << r.out;
 }
 
+// --split-by: any per-image field of the labels (here the annotators, an array) splits the results,
+// each split with its per-kind figures; a misspelt field or one that is no category is refused.
+TEST(CliEval, SplitByALabelField) {
+  test::TempFolder tmp;
+  const fs::path labels = makeDataset(tmp / "set", 3, false);
+  json l = readJson(labels);
+  l["images"][0]["annotators"] = json::array({"A", "B"});
+  l["images"][1]["annotators"] = json::array({"A", "B"});
+  l["images"][2]["annotators"] = json::array({"C"});
+  l["images"][2]["pass"] = 2;
+  test::spit(labels, l.dump());
+  const std::string base = kCli + " eval --no-plots --labels " + quote(labels) + " --report ";
+  const auto r =
+      test::run(base + quote(tmp / "r") + " --split-by annotators --split-by pass --split-by hand",
+                tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = readJson(tmp / "r" / "report.json");
+  ASSERT_TRUE(j["splits"].contains("field:annotators")) << j["splits"].dump();
+  const json& a = j["splits"]["field:annotators"];
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0]["value"], "A+B");
+  EXPECT_EQ(a[0]["images"], 2);
+  EXPECT_EQ(a[1]["value"], "C");
+  EXPECT_EQ(a[1]["images"], 1);
+  // Every joint and gap of the drawn hands is labelled: the kinds are there, with their counts.
+  for (const char* kind : {"mcp", "pip", "tip", "gap"})
+    ASSERT_TRUE(a[0]["per_kind"].contains(kind)) << kind;
+  EXPECT_EQ(a[0]["per_kind"]["gap"]["labelled"], 8);  // 4 gaps in each of 2 images
+  EXPECT_EQ(a[1]["per_kind"]["mcp"]["labelled"], 5);
+  // A number splits too, only the images that have it.
+  ASSERT_TRUE(j["splits"].contains("field:pass"));
+  EXPECT_EQ(j["splits"]["field:pass"].size(), 1u);
+  EXPECT_EQ(j["splits"]["field:pass"][0]["value"], "2");
+  // hand is split anyway: no second split.
+  EXPECT_FALSE(j["splits"].contains("field:hand"));
+  const std::string md = test::slurp(tmp / "r" / "report.md");
+  EXPECT_NE(md.find("| field:annotators = A+B | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("gap <= 0.5 FW"), std::string::npos);
+
+  auto refused = test::run(base + quote(tmp / "r2") + " --split-by anotators", tmp.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--split-by anotators: no image of"), std::string::npos)
+      << refused.err;
+  refused = test::run(base + quote(tmp / "r2") + " --split-by gaps", tmp.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("not a category"), std::string::npos) << refused.err;
+  l["images"][1]["annotators"] = json{{"first", "A"}};
+  test::spit(labels, l.dump());
+  refused = test::run(base + quote(tmp / "r2") + " --split-by annotators", tmp.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("image 0002.png has an object there"), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(tmp / "r2" / "report.json"));
+}
+
 TEST(CliEval, SequenceJitter) {
   test::TempFolder tmp;
   const fs::path labels = makeDataset(tmp / "seq", 4, false, true);

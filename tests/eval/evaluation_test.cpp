@@ -176,6 +176,29 @@ TEST_F(SummaryTest, SplitsBySubjectHandAndFlags) {
   ASSERT_TRUE(blur);
   EXPECT_EQ(blur->images, 1);
   EXPECT_FALSE(find("table", "dark"));  // no image knows its table
+  EXPECT_FALSE(find("field:annotators", "A"));
+  // Splits carry per-kind figures: the bad ring MCP is the right hand's only miss.
+  ASSERT_EQ(right->per_kind.size(), 4u);  // mcp, pip, tip, gap
+  EXPECT_EQ(right->per_kind[0].name, "mcp");
+  EXPECT_DOUBLE_EQ(right->per_kind[0].d.within_0_5fw, 4.0 / 5);
+  EXPECT_DOUBLE_EQ(right->per_kind[1].d.within_0_5fw, 1.0);
+}
+
+TEST_F(SummaryTest, SplitsByRequestedFields) {
+  images[0].fields["annotators"] = "A+B";
+  images[1].fields["annotators"] = "C";
+  images[2].fields["annotators"] = "C";
+  const EvalSummary s = summarise(images, {});
+  std::vector<const SplitSummary*> found;
+  for (const auto& g : s.splits)
+    if (g.key == "field:annotators") found.push_back(&g);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0]->value, "A+B");
+  EXPECT_EQ(found[0]->images, 1);
+  EXPECT_EQ(found[1]->value, "C");
+  EXPECT_EQ(found[1]->images, 2);
+  EXPECT_EQ(found[1]->accepted, 1);  // bad.png; rej_bad.png was refused
+  EXPECT_DOUBLE_EQ(found[1]->points.d.within_0_5fw, 15.0 / 16);
   EXPECT_EQ(s.handedness.labelled, 2);
   EXPECT_EQ(s.handedness.correct, 1);  // the left hand was detected as right
 }
