@@ -207,6 +207,36 @@ TEST(Joints, AdductedThumbKeepsItsMcpOnTheThumb) {
   }
 }
 
+TEST(Joints, PipIsNotDrawnOntoTheDarkLineBeforeTheWeb) {
+  // Spread fingers without knuckle creases, each crossed by a dark line at its webs'
+  // level (the shadow of a web, often the strongest line along a finger): the PIPs stay at their
+  // proportionate places, distal of the webs, on either table.
+  for (bool dark : {false, true}) {
+    SyntheticHandOptions o;
+    o.creases = false;
+    o.dark_table = dark;
+    auto h = drawSyntheticHand(o);
+    for (int f = 1; f < kFingerCount; ++f) {
+      const cv::Point2f d = normalized(h.mcp[f] - h.tip[f]), q = perp(d);
+      const cv::Point2f web = f == 1   ? h.gap[1]
+                              : f == 4 ? h.gap[3]
+                                       : 0.5f * (h.gap[f - 1] + h.gap[f]);
+      const cv::Point2f c = h.tip[f] + dot(web - h.tip[f], d) * d;
+      const float half = 0.45f * static_cast<float>(h.fw);
+      const cv::Vec3b skin = h.image.at<cv::Vec3b>(cv::Point(c));
+      cv::line(h.image, c - half * q, c + half * q,
+               cv::Scalar(0.6 * skin[0], 0.6 * skin[1], 0.6 * skin[2]), 2, cv::LINE_AA);
+    }
+    const DetectionResult r =
+        dark ? [&] { Detector d; d.setBackground(h.background); return d.detect(h.image); }()
+             : Detector().detect(h.image);
+    ASSERT_TRUE(r.hasJoints()) << (dark ? "dark" : "light");
+    for (int f = 1; f < kFingerCount; ++f)
+      EXPECT_LT(cv::norm(r.fingers[f].pip.pos - h.pip[f]) / h.fw, 0.4)
+          << (dark ? "dark" : "light") << " finger " << f;
+  }
+}
+
 TEST(Joints, WebTraceLengthZeroKeepsTheNotch) {
   // Touching long fingers: the webs are followed along their creases beyond the outline's notch;
   // with joints.web_trace_fw = 0 each web is the notch itself.
