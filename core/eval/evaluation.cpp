@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace fj::core {
 namespace {
@@ -191,30 +192,26 @@ EvalSummary summarise(const std::vector<ImageEval>& images, const SummaryOptions
   split("subject", [](const ImageEval& im) { return im.subject_id; });
   split("hand", [](const ImageEval& im) { return im.hand; });
   split("table", [](const ImageEval& im) { return im.table; });
-  std::vector<std::string> flag_names;
-  for (const ImageEval* im : labelled)
-    for (const auto& [name, value] : im->flags)
-      if (std::find(flag_names.begin(), flag_names.end(), name) == flag_names.end())
-        flag_names.push_back(name);
-  std::sort(flag_names.begin(), flag_names.end());
-  for (const std::string& name : flag_names)
-    split("flag:" + name, [&](const ImageEval& im) -> std::optional<std::string> {
-      const auto it = im.flags.find(name);
-      if (it == im.flags.end()) return std::nullopt;
-      return std::string(it->second ? "true" : "false");
-    });
-  std::vector<std::string> field_names;
-  for (const ImageEval* im : labelled)
-    for (const auto& [name, value] : im->fields)
-      if (std::find(field_names.begin(), field_names.end(), name) == field_names.end())
-        field_names.push_back(name);
-  std::sort(field_names.begin(), field_names.end());
-  for (const std::string& name : field_names)
-    split("field:" + name, [&](const ImageEval& im) -> std::optional<std::string> {
-      const auto it = im.fields.find(name);
-      if (it == im.fields.end()) return std::nullopt;
-      return it->second;
-    });
+  // Every boolean flag and every requested field of the labels splits too ("flag:" / "field:"),
+  // by its value in each image that has it.
+  auto splitByMap = [&](const std::string& prefix, auto map_of, auto text_of) {
+    std::set<std::string> names;
+    for (const ImageEval* im : labelled)
+      for (const auto& entry : map_of(*im)) names.insert(entry.first);
+    for (const std::string& name : names)
+      split(prefix + name, [&](const ImageEval& im) -> std::optional<std::string> {
+        const auto& m = map_of(im);
+        const auto it = m.find(name);
+        if (it == m.end()) return std::nullopt;
+        return text_of(it->second);
+      });
+  };
+  splitByMap(
+      "flag:", [](const ImageEval& im) -> const auto& { return im.flags; },
+      [](bool v) { return std::string(v ? "true" : "false"); });
+  splitByMap(
+      "field:", [](const ImageEval& im) -> const auto& { return im.fields; },
+      [](const std::string& v) { return v; });
 
   for (const ImageEval* im : labelled) {
     if (!im->accepted || !im->hand) continue;
