@@ -628,6 +628,18 @@
         <source>Save report</source>
         <translation>Gem rapport</translation>
     </message>
+    <message>
+        <source>Split by label fields (optional):</source>
+        <translation>Opdel efter etiketfelter (valgfrit):</translation>
+    </message>
+    <message>
+        <source>e.g. mcp_annotators, separated by commas</source>
+        <translation>f.eks. mcp_annotators, adskilt med kommaer</translation>
+    </message>
+    <message>
+        <source>Per-image fields of the labels file by which the results are also split, each split per kind of point (subject, hand and table are split anyway)</source>
+        <translation>Felter pr. billede i etiketfilen, som resultaterne også opdeles efter, hver opdeling pr. punkttype (person, hånd og bord opdeles altid)</translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::FirstStartWizard</name>

@@ -628,6 +628,18 @@
         <source>Save report</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Split by label fields (optional):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. mcp_annotators, separated by commas</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per-image fields of the labels file by which the results are also split, each split per kind of point (subject, hand and table are split anyway)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::FirstStartWizard</name>

@@ -11,6 +11,7 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QTabWidget>
 #include <QTextBrowser>
@@ -41,6 +42,11 @@ EvaluationView::EvaluationView(QWidget* parent) : QWidget(parent) {
   boxes_ = pathRow(false, form);
   subjects_ = pathRow(false, form);
   backgrounds_ = pathRow(true, form);
+  // Extra splits of the results: per-image fields of the labels, e.g. who labelled each image.
+  split_by_ = new QLineEdit(this);
+  split_by_->setObjectName(QStringLiteral("splitBy"));
+  split_by_label_ = new QLabel(this);
+  form->addRow(split_by_label_, split_by_);
   verify_ = new QCheckBox(this);
   verify_->setChecked(true);
   form->addRow(QString(), verify_);
@@ -93,6 +99,11 @@ void EvaluationView::retranslate() {
       l->setText(tr(text));
     for (auto* b : edit->parentWidget()->findChildren<QPushButton*>()) b->setText(tr("Browse…"));
   }
+  split_by_label_->setText(tr("Split by label fields (optional):"));
+  split_by_->setPlaceholderText(tr("e.g. mcp_annotators, separated by commas"));
+  split_by_->setToolTip(
+      tr("Per-image fields of the labels file by which the results are also split, each split "
+         "per kind of point (subject, hand and table are split anyway)"));
   verify_->setText(tr("Verification on"));
   run_button_->setText(tr("Run evaluation"));
   cancel_button_->setText(tr("Cancel"));
@@ -142,6 +153,9 @@ void EvaluationView::start() {
   config.boxes = optionalPath(boxes_);
   config.subjects = optionalPath(subjects_);
   config.backgrounds_dir = optionalPath(backgrounds_);
+  for (const QString& name :
+       split_by_->text().split(QRegularExpression(QStringLiteral("[,\\s]+")), Qt::SkipEmptyParts))
+    config.split_by.push_back(name.toStdString());
   config.verify = verify_->isChecked();
   if (worker_.joinable()) worker_.join();
   cancel_ = false;

@@ -48,7 +48,8 @@ class EvaluationView : public QWidget {
   QLineEdit* pathRow(bool folder, QFormLayout* form);
 
   QLineEdit *labels_ = nullptr, *images_ = nullptr, *background_ = nullptr, *boxes_ = nullptr,
-            *subjects_ = nullptr, *backgrounds_ = nullptr;
+            *subjects_ = nullptr, *backgrounds_ = nullptr, *split_by_ = nullptr;
+  QLabel* split_by_label_ = nullptr;
   QCheckBox* verify_ = nullptr;
   QPushButton *run_button_ = nullptr, *cancel_button_ = nullptr, *export_button_ = nullptr;
   QProgressBar* progress_ = nullptr;

@@ -30,7 +30,7 @@ std::optional<std::string> splitValue(const ImageLabels& lab, const std::string&
   auto scalar = [&](const nlohmann::ordered_json& x) -> std::string {
     if (x.is_string()) return x.get<std::string>();
     if (x.is_number() || x.is_boolean()) return x.dump();
-    throw Error(ErrorCode::InvalidOptions, "--split-by " + name,
+    throw Error(ErrorCode::InvalidOptions, "split field " + name,
                 "image " + lab.file_name + " has " +
                     (x.is_object() ? "an object" : "a nested array") +
                     " there; a split needs a string, number or boolean, or an array of them");
@@ -114,7 +114,7 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
           "fingertip_boxes", "finger_width_line", "notes", "keypoints", "absent_keypoints",
           "num_keypoints", "image_id", "category_id"})
       if (name == parsed)
-        throw Error(ErrorCode::InvalidOptions, "--split-by " + name,
+        throw Error(ErrorCode::InvalidOptions, "split field " + name,
                     "the evaluation reads this field as data (points, sizes, files), it is not a "
                     "category; split by a field such as the annotators of each image");
     bool found = false, all_bool = true;
@@ -127,7 +127,7 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
       splitValue(lab, name);  // throws for values that cannot split
     }
     if (!found)
-      throw Error(ErrorCode::InvalidOptions, "--split-by " + name,
+      throw Error(ErrorCode::InvalidOptions, "split field " + name,
                   "no image of " + config.labels.string() + " has this field");
     if (!all_bool) split_fields.push_back(name);
   }

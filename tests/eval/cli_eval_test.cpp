@@ -189,7 +189,7 @@ TEST(CliEval, SplitByALabelField) {
 
   auto refused = test::run(base + quote(tmp / "r2") + " --split-by anotators", tmp.path());
   EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_NE(refused.err.find("--split-by anotators: no image of"), std::string::npos)
+  EXPECT_NE(refused.err.find("split field anotators: no image of"), std::string::npos)
       << refused.err;
   refused = test::run(base + quote(tmp / "r2") + " --split-by gaps", tmp.path());
   EXPECT_EQ(refused.exit_code, 2);

@@ -3,8 +3,10 @@
 
 #include "strict_main.h"
 
+#include <QLineEdit>
 #include <QTabWidget>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 
 #include "detector/image_io.h"
 #include "evaluation_view.h"
@@ -44,6 +46,10 @@ class EvaluationViewTest : public QObject {
 
     ui::EvaluationView view;
     view.setLabelsFile(QString::fromStdString((root / "labels.json").string()));
+    // The generator writes each image's view ("dorsal"): the results are split by it too.
+    auto* split_by = view.findChild<QLineEdit*>(QStringLiteral("splitBy"));
+    QVERIFY(split_by);
+    QTest::keyClicks(split_by, QStringLiteral("view, hand"));
     QSignalSpy done(&view, &ui::EvaluationView::finished);
     view.start();
     QVERIFY(view.running());
@@ -51,8 +57,36 @@ class EvaluationViewTest : public QObject {
     QVERIFY2(done.first().at(0).toBool(), qPrintable(done.first().at(1).toString()));
     QVERIFY(view.lastRun());
     QCOMPARE(static_cast<int>(view.lastRun()->images.size()), 3);
+    int view_splits = 0;
+    for (const auto& g : view.lastRun()->summary.splits)
+      if (g.key == "field:view") {
+        ++view_splits;
+        QCOMPARE(QString::fromStdString(g.value), QStringLiteral("dorsal"));
+        QCOMPARE(g.images, 3);
+      }
+    QCOMPARE(view_splits, 1);
+    QVERIFY(view.findChild<QTextBrowser*>()->toMarkdown().contains(QStringLiteral("field:view")));
     auto* figures = view.findChildren<QTabWidget*>().last();
     QCOMPARE(figures->count(), 7);
+  }
+
+  void unknownSplitFieldGivesTheMessage() {
+    QTemporaryDir dir;
+    QFile f(dir.filePath(QStringLiteral("labels.json")));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"images": [{"id": 1, "file_name": "a.png", "width": 40, "height": 30}],
+               "annotations": []})");
+    f.close();
+    ui::EvaluationView view;
+    view.setLabelsFile(f.fileName());
+    QTest::keyClicks(view.findChild<QLineEdit*>(QStringLiteral("splitBy")),
+                     QStringLiteral("annotator"));
+    QSignalSpy done(&view, &ui::EvaluationView::finished);
+    view.start();
+    QVERIFY(done.wait(30000));
+    QVERIFY(!done.first().at(0).toBool());
+    QVERIFY2(done.first().at(1).toString().contains(QStringLiteral("split field annotator: no image")),
+             qPrintable(done.first().at(1).toString()));
   }
 
   void badLabelsFileGivesTheMessage() {
