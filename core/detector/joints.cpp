@@ -134,9 +134,11 @@ constexpr std::array<float, 4> kWidthOfMiddle = {0.96f, 1.f, 0.93f, 0.82f};
 // the IP about 20 mm against 17 mm at the middle finger's PIP).
 constexpr float kThumbWidthOfMiddle = 1.15f;
 
-// The PIP's furthest place along a finger with open webs, as a fraction of its tip-to-web length:
-// above the largest ratio in the person-made 11k labels (tip to PIP over tip to the deeper
-// labelled web beside the finger: at most 0.76 index, 0.72 middle, 0.73 ring, 0.83 little).
+// The PIP's nearest and furthest places along a finger with open webs, as fractions of its
+// tip-to-web length: outside the range of the person-made 11k labels (tip to PIP over tip to the
+// deeper labelled web beside the finger: 0.58-0.76 index, 0.53-0.72 middle, 0.54-0.73 ring,
+// 0.62-0.83 little).
+constexpr float kPipMinOfLength = 0.45f;
 constexpr float kPipMaxOfLength = 0.9f;
 
 bool gapOpen(const TipsGaps& tg, int g) {
@@ -280,16 +282,20 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
         std::array<float, kFingerCount> at{};
         for (int f = 1; f < kFingerCount; ++f) {
           const float c = k * prior[f];
-          // Where the webs beside the finger are open, the PIP lies well distal of their level:
-          // the dark line of a web, often the strongest crease along the finger, must not draw
-          // the PIP onto it. A web nearer the tip than a typical PIP is no web (a notch where
-          // touching fingers part) and bounds nothing.
+          // Where the webs beside the finger are open, the PIP lies well distal of their level
+          // and well proximal of the tip, at a fairly constant fraction of the way: the dark line
+          // of a web (often the strongest crease along the finger) or a deep DIP crease, with a
+          // first finger width that came out short, must not draw the PIP onto it. A web nearer
+          // the tip than a typical PIP is no web (a notch where touching fingers part) and
+          // bounds nothing.
           const float cap = kPipMaxOfLength * lengths[f];
           const bool bounded = open[f] && cap >= static_cast<float>(options.pip_fw[f - 1]) * fw;
           const float hi = bounded ? std::min(c + 3.5f * sd * fw, cap) : c + 3.5f * sd * fw;
+          const float lo = bounded ? std::max(c - 3.5f * sd * fw, kPipMinOfLength * lengths[f])
+                                   : c - 3.5f * sd * fw;
           const auto [pos, score] =
               pipOnCreases(prof[f], c, sd * fw, static_cast<float>(options.dip_of_pip[f - 1]),
-                           std::min(c - 3.5f * sd * fw, hi), hi);
+                           std::min(lo, hi), hi);
           at[f] = pos, total += score;
         }
         if (total > best_total) best_total = total, pip_dist = at;

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "detector/detector.h"
@@ -207,10 +209,12 @@ TEST(Joints, AdductedThumbKeepsItsMcpOnTheThumb) {
   }
 }
 
-TEST(Joints, PipIsNotDrawnOntoTheDarkLineBeforeTheWeb) {
-  // Spread fingers without knuckle creases, each crossed by a dark line at its webs'
-  // level (the shadow of a web, often the strongest line along a finger): the PIPs stay at their
-  // proportionate places, distal of the webs, on either table.
+// Spread fingers without knuckle creases, each crossed by one dark line at `fraction` of the way
+// from its tip to its webs' level (fraction < 0: at its DIP, by the anatomical DIP ratio); the PIPs
+// found on either table.
+std::vector<std::pair<std::string, double>> pipErrorsWithALineAcross(double fraction) {
+  const DetectorOptions defaults;
+  std::vector<std::pair<std::string, double>> errors;
   for (bool dark : {false, true}) {
     SyntheticHandOptions o;
     o.creases = false;
@@ -221,20 +225,35 @@ TEST(Joints, PipIsNotDrawnOntoTheDarkLineBeforeTheWeb) {
       const cv::Point2f web = f == 1   ? h.gap[1]
                               : f == 4 ? h.gap[3]
                                        : 0.5f * (h.gap[f - 1] + h.gap[f]);
-      const cv::Point2f c = h.tip[f] + dot(web - h.tip[f], d) * d;
+      const float dip = static_cast<float>(defaults.joints.dip_of_pip[f - 1]);
+      const cv::Point2f c =
+          fraction < 0.0 ? h.tip[f] + dip * (h.pip[f] - h.tip[f])
+                         : h.tip[f] + static_cast<float>(fraction) * dot(web - h.tip[f], d) * d;
       const float half = 0.45f * static_cast<float>(h.fw);
       const cv::Vec3b skin = h.image.at<cv::Vec3b>(cv::Point(c));
       cv::line(h.image, c - half * q, c + half * q,
                cv::Scalar(0.6 * skin[0], 0.6 * skin[1], 0.6 * skin[2]), 2, cv::LINE_AA);
     }
-    const DetectionResult r =
-        dark ? [&] { Detector d; d.setBackground(h.background); return d.detect(h.image); }()
-             : Detector().detect(h.image);
-    ASSERT_TRUE(r.hasJoints()) << (dark ? "dark" : "light");
+    Detector det;
+    if (dark) det.setBackground(h.background);
+    const DetectionResult r = det.detect(h.image);
+    EXPECT_TRUE(r.hasJoints()) << (dark ? "dark" : "light");
+    if (!r.hasJoints()) continue;
     for (int f = 1; f < kFingerCount; ++f)
-      EXPECT_LT(cv::norm(r.fingers[f].pip.pos - h.pip[f]) / h.fw, 0.4)
-          << (dark ? "dark" : "light") << " finger " << f;
+      errors.emplace_back(std::string(dark ? "dark" : "light") + " finger " + std::to_string(f),
+                          cv::norm(r.fingers[f].pip.pos - h.pip[f]) / h.fw);
   }
+  return errors;
+}
+
+TEST(Joints, PipIsNotDrawnOntoTheDarkLineOfTheWeb) {
+  // A line at the webs' level: the shadow of a web, often the strongest line along a finger.
+  for (const auto& [finger, e] : pipErrorsWithALineAcross(1.0)) EXPECT_LT(e, 0.4) << finger;
+}
+
+TEST(Joints, PipIsNotDrawnOntoADeepDipCrease) {
+  // A deep crease across each DIP alone (the PIP's own creases too faint to see).
+  for (const auto& [finger, e] : pipErrorsWithALineAcross(-1.0)) EXPECT_LT(e, 0.4) << finger;
 }
 
 TEST(Joints, WebTraceLengthZeroKeepsTheNotch) {
