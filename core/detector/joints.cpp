@@ -139,6 +139,8 @@ constexpr float kThumbWidthOfMiddle = 1.15f;
 // deeper labelled web beside the finger: 0.58-0.76 index, 0.53-0.72 middle, 0.54-0.73 ring,
 // 0.62-0.83 little).
 constexpr float kPipMinOfLength = 0.45f;
+// A finger band this many times wider than its neighbours' holds two fingers.
+constexpr float kMergedBandWidth = 1.4f;
 constexpr float kPipMaxOfLength = 0.9f;
 
 bool gapOpen(const TipsGaps& tg, int g) {
@@ -146,6 +148,38 @@ bool gapOpen(const TipsGaps& tg, int g) {
 }
 
 }  // namespace
+
+float handFingerWidth(const std::array<float, kFingerCount>& widths, float fw) {
+  // FW is the middle finger's width across its PIP; failing that, the others' scaled to it. A
+  // middle band much wider than its neighbours' (scaled) spans two fingers: pressed against
+  // the ring or index finger without a visible crease between them. Beyond the geometric mean
+  // of one and two finger widths (1.4) the lower median of the neighbours gives the width.
+  float next = widths[2];
+  {
+    std::vector<float> others;
+    for (int f : {1, 3, 4})
+      if (widths[f] > 0.f) others.push_back(widths[f] / kWidthOfMiddle[f - 1]);
+    if (others.size() >= 2) {
+      std::sort(others.begin(), others.end());
+      const float lower_median = others[(others.size() - 1) / 2];
+      if (next > kMergedBandWidth * lower_median) next = lower_median;
+    }
+  }
+  if (!(next > 0.5f * fw && next < 1.6f * fw)) {
+    std::vector<float> ok;
+    for (int f = 1; f < kFingerCount; ++f) {
+      const float w = widths[f] / kWidthOfMiddle[f - 1];
+      if (w > 0.5f * fw && w < 1.6f * fw) ok.push_back(w);
+    }
+    if (ok.empty()) {
+      next = fw;
+    } else {
+      std::sort(ok.begin(), ok.end());
+      next = ok[ok.size() / 2];
+    }
+  }
+  return next;
+}
 
 JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::Mat& grey,
                          const JointOptions& options) {
@@ -313,22 +347,7 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
       for (float m = 1.f; m <= 1.201f; m += 0.05f)
         widths[f] = std::max(widths[f], bands[f].widthAt(m * pip_dist[f] + band_shift[f]));
     }
-    // FW is the middle finger's width across its PIP; failing that, the others' scaled to it.
-    float next = widths[2];
-    if (!(next > 0.5f * fw && next < 1.6f * fw)) {
-      std::vector<float> ok;
-      for (int f = 1; f < kFingerCount; ++f) {
-        const float w = widths[f] / kWidthOfMiddle[f - 1];
-        if (w > 0.5f * fw && w < 1.6f * fw) ok.push_back(w);
-      }
-      if (ok.empty()) {
-        next = fw;
-      } else {
-        std::sort(ok.begin(), ok.end());
-        next = ok[ok.size() / 2];
-      }
-    }
-    fw = next;
+    fw = handFingerWidth(widths, fw);
   }
   out.finger_width = fw;
 

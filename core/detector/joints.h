@@ -31,4 +31,12 @@ struct JointsResult {
 JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::Mat& grey,
                          const JointOptions& options);
 
+// The hand's finger width (FW, the middle finger across its PIP) from the long fingers' band
+// widths measured across their PIPs (`widths[1..4]`, index..little, px; 0 where a finger has no
+// band), given the current estimate `fw`: the middle finger's width, unless it spans two fingers
+// (more than 1.4 times the lower median of its neighbours' widths, each scaled to the middle
+// finger) or is implausible against `fw` (outside 0.5-1.6 of it); then the neighbours' scaled
+// median; `fw` when nothing is plausible.
+float handFingerWidth(const std::array<float, kFingerCount>& widths, float fw);
+
 }  // namespace fj::core

@@ -10,6 +10,7 @@
 #include "detector/detector.h"
 #include "detector/finger_band.h"
 #include "detector/geometry_util.h"
+#include "detector/joints.h"
 #include "synthetic_hand.h"
 
 namespace fj::core {
@@ -254,6 +255,19 @@ TEST(Joints, PipIsNotDrawnOntoTheDarkLineOfTheWeb) {
 TEST(Joints, PipIsNotDrawnOntoADeepDipCrease) {
   // A deep crease across each DIP alone (the PIP's own creases too faint to see).
   for (const auto& [finger, e] : pipErrorsWithALineAcross(-1.0)) EXPECT_LT(e, 0.4) << finger;
+}
+
+TEST(Joints, FingerWidthFromTheBandsAcrossThePips) {
+  // The middle finger's band width, where it is plausible against the current estimate.
+  EXPECT_FLOAT_EQ(handFingerWidth({0.f, 19.f, 20.f, 18.5f, 16.f}, 21.f), 20.f);
+  // A middle band over two fingers (pressed against the ring finger without a visible crease):
+  // the neighbours' widths, scaled to the middle finger (0.96, 0.93, 0.82), give the width.
+  EXPECT_NEAR(handFingerWidth({0.f, 19.f, 37.f, 18.5f, 16.f}, 24.f), 19.f / 0.96f, 1e-4f);
+  // Its neighbours merged instead: the middle finger stands.
+  EXPECT_FLOAT_EQ(handFingerWidth({0.f, 38.f, 20.f, 37.f, 16.f}, 21.f), 20.f);
+  // No middle band: the others' median; nothing plausible: the estimate stays.
+  EXPECT_NEAR(handFingerWidth({0.f, 19.2f, 0.f, 18.6f, 16.4f}, 21.f), 20.f, 0.01f);
+  EXPECT_FLOAT_EQ(handFingerWidth({0.f, 0.f, 0.f, 0.f, 0.f}, 21.f), 21.f);
 }
 
 TEST(Joints, WebTraceLengthZeroKeepsTheNotch) {
