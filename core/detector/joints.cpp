@@ -139,9 +139,9 @@ constexpr float kThumbWidthOfMiddle = 1.15f;
 // deeper labelled web beside the finger: 0.58-0.76 index, 0.53-0.72 middle, 0.54-0.73 ring,
 // 0.62-0.83 little).
 constexpr float kPipMinOfLength = 0.45f;
+constexpr float kPipMaxOfLength = 0.9f;
 // A finger band this many times wider than its neighbours' holds two fingers.
 constexpr float kMergedBandWidth = 1.4f;
-constexpr float kPipMaxOfLength = 0.9f;
 
 bool gapOpen(const TipsGaps& tg, int g) {
   return !tg.gap_extended[g];
@@ -155,15 +155,13 @@ float handFingerWidth(const std::array<float, kFingerCount>& widths, float fw) {
   // the ring or index finger without a visible crease between them. Beyond the geometric mean
   // of one and two finger widths (1.4) the lower median of the neighbours gives the width.
   float next = widths[2];
-  {
-    std::vector<float> others;
-    for (int f : {1, 3, 4})
-      if (widths[f] > 0.f) others.push_back(widths[f] / kWidthOfMiddle[f - 1]);
-    if (others.size() >= 2) {
-      std::sort(others.begin(), others.end());
-      const float lower_median = others[(others.size() - 1) / 2];
-      if (next > kMergedBandWidth * lower_median) next = lower_median;
-    }
+  std::vector<float> others;
+  for (int f : {1, 3, 4})
+    if (widths[f] > 0.f) others.push_back(widths[f] / kWidthOfMiddle[f - 1]);
+  if (others.size() >= 2) {
+    std::sort(others.begin(), others.end());
+    const float lower_median = others[(others.size() - 1) / 2];
+    if (next > kMergedBandWidth * lower_median) next = lower_median;
   }
   if (!(next > 0.5f * fw && next < 1.6f * fw)) {
     std::vector<float> ok;
