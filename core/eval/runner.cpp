@@ -101,9 +101,9 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
       config.sequence || truthy(run.labels.extra_top, "sequence") ||
       (run.labels.extra_top.contains("info") && truthy(run.labels.extra_top["info"], "sequence"));
 
-  // The split fields: subject, hand and table (parsed fields) and booleans (flags) are split by
-  // anyway; any other field must exist in some image, so that a misspelt name is not a silent
-  // no-op.
+  // The split fields: subject, hand and table (parsed fields) and the images' booleans (flags) are
+  // split by anyway; any other field must exist in some image or its annotation, so that a
+  // misspelt name is not a silent no-op.
   std::vector<std::string> split_fields;
   for (const std::string& name : config.split_by) {
     if (name == "subject_id" || name == "hand" || name == "table" ||
@@ -122,7 +122,7 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
       for (const auto* obj : {&lab.extra_image, &lab.extra_annotation})
         if (obj->contains(name) && !obj->at(name).is_null()) {
           found = true;
-          all_bool = all_bool && obj->at(name).is_boolean();
+          all_bool = all_bool && obj == &lab.extra_image && obj->at(name).is_boolean();
         }
       splitValue(lab, name);  // throws for values that cannot split
     }

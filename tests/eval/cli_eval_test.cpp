@@ -158,10 +158,12 @@ TEST(CliEval, SplitByALabelField) {
   l["images"][1]["annotators"] = json::array({"A", "B"});
   l["images"][2]["annotators"] = json::array({"C"});
   l["images"][2]["pass"] = 2;
+  l["annotations"][0]["reviewed"] = true;  // a boolean of an annotation is no image flag
   test::spit(labels, l.dump());
   const std::string base = kCli + " eval --no-plots --labels " + quote(labels) + " --report ";
   const auto r =
-      test::run(base + quote(tmp / "r") + " --split-by annotators --split-by pass --split-by hand",
+      test::run(base + quote(tmp / "r") +
+                    " --split-by annotators --split-by pass --split-by hand --split-by reviewed",
                 tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = readJson(tmp / "r" / "report.json");
@@ -181,6 +183,8 @@ TEST(CliEval, SplitByALabelField) {
   ASSERT_TRUE(j["splits"].contains("field:pass"));
   EXPECT_EQ(j["splits"]["field:pass"].size(), 1u);
   EXPECT_EQ(j["splits"]["field:pass"][0]["value"], "2");
+  ASSERT_TRUE(j["splits"].contains("field:reviewed"));
+  EXPECT_EQ(j["splits"]["field:reviewed"][0]["value"], "true");
   // hand is split anyway: no second split.
   EXPECT_FALSE(j["splits"].contains("field:hand"));
   const std::string md = test::slurp(tmp / "r" / "report.md");
