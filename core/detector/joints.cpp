@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "detector/finger_band.h"
@@ -300,12 +301,23 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
     // keeps its own spread `sd` around k times its expectation.
     std::array<CreaseProfile, kFingerCount> prof;
     std::array<float, kFingerCount> prior{};
+    // Where the webs beside the finger are open, the PIP lies well distal of their level and well
+    // proximal of the tip, at a fairly constant fraction of the way: the dark line of a web (often
+    // the strongest crease along the finger) or a deep DIP crease, with a first finger width that
+    // came out short, must not draw the PIP onto it. A web nearer the tip than a typical PIP is no
+    // web (a notch where touching fingers part) and bounds nothing.
+    std::array<float, kFingerCount> bound_lo, bound_hi;
+    bound_lo.fill(-std::numeric_limits<float>::infinity());
+    bound_hi.fill(std::numeric_limits<float>::infinity());
     for (int f = 1; f < kFingerCount; ++f) {
       const int li = f - 1;
       prior[f] = static_cast<float>(options.pip_fw[li]) * fw;
       if (open[f])
         prior[f] = 0.5f * (prior[f] + static_cast<float>(options.pip_ratio[li]) * lengths[f]);
       if (sd > 0.f) prof[f] = creaseProfile(grey, tips[f], axes[f].dir, fw, 1.5f * prior[f] + fw);
+      const float cap = kPipMaxOfLength * lengths[f];
+      if (open[f] && cap >= static_cast<float>(options.pip_fw[li]) * fw)
+        bound_lo[f] = kPipMinOfLength * lengths[f], bound_hi[f] = cap;
     }
     if (sd > 0.f) {
       float best_total = -1e9f;
@@ -314,17 +326,8 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
         std::array<float, kFingerCount> at{};
         for (int f = 1; f < kFingerCount; ++f) {
           const float c = k * prior[f];
-          // Where the webs beside the finger are open, the PIP lies well distal of their level
-          // and well proximal of the tip, at a fairly constant fraction of the way: the dark line
-          // of a web (often the strongest crease along the finger) or a deep DIP crease, with a
-          // first finger width that came out short, must not draw the PIP onto it. A web nearer
-          // the tip than a typical PIP is no web (a notch where touching fingers part) and
-          // bounds nothing.
-          const float cap = kPipMaxOfLength * lengths[f];
-          const bool bounded = open[f] && cap >= static_cast<float>(options.pip_fw[f - 1]) * fw;
-          const float hi = bounded ? std::min(c + 3.5f * sd * fw, cap) : c + 3.5f * sd * fw;
-          const float lo = bounded ? std::max(c - 3.5f * sd * fw, kPipMinOfLength * lengths[f])
-                                   : c - 3.5f * sd * fw;
+          const float hi = std::min(c + 3.5f * sd * fw, bound_hi[f]);
+          const float lo = std::max(c - 3.5f * sd * fw, bound_lo[f]);
           const auto [pos, score] =
               pipOnCreases(prof[f], c, sd * fw, static_cast<float>(options.dip_of_pip[f - 1]),
                            std::min(lo, hi), hi);

@@ -532,8 +532,7 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
           break;
         }
     o << "## Splits\n\nPer kind: the share within 0.5 FW, and the mean signed error along the "
-         "finger "
-         "(w, FW; for gaps along the hand's main axis).\n\n"
+         "finger (w, FW; for gaps along the hand's main axis).\n\n"
          "| Split | Images | Accepted | Detected points | <= 0.5 FW | d median (FW) |";
     for (const auto& k : split_kinds) o << " " << k << " <= 0.5 FW | " << k << " w mean |";
     o << "\n|---|---|---|---|---|---|";

@@ -1,6 +1,7 @@
 #include "eval/runner.h"
 
 #include <algorithm>
+#include <map>
 #include <opencv2/core/utility.hpp>
 #include <set>
 
@@ -101,13 +102,13 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
       config.sequence || truthy(run.labels.extra_top, "sequence") ||
       (run.labels.extra_top.contains("info") && truthy(run.labels.extra_top["info"], "sequence"));
 
-  // The split fields: subject, hand and table (parsed fields) and the images' booleans (flags) are
-  // split by anyway; any other field must exist in some image or its annotation, so that a
-  // misspelt name is not a silent no-op.
-  std::vector<std::string> split_fields;
+  // The split fields' values per labelled image, read (and checked) once. Subject, hand and table
+  // (parsed fields) and the images' booleans (flags) are split by anyway; any other field must
+  // exist in some image or its annotation, so that a misspelt name is not a silent no-op.
+  std::vector<std::map<std::string, std::string>> field_values(run.labels.images.size());
+  std::set<std::string> requested;
   for (const std::string& name : config.split_by) {
-    if (name == "subject_id" || name == "hand" || name == "table" ||
-        std::find(split_fields.begin(), split_fields.end(), name) != split_fields.end())
+    if (name == "subject_id" || name == "hand" || name == "table" || !requested.insert(name).second)
       continue;
     for (const char* parsed :
          {"id", "file_name", "width", "height", "background", "finger_width_px", "gaps",
@@ -117,25 +118,28 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
         throw Error(ErrorCode::InvalidOptions, "split field " + name,
                     "the evaluation reads this field as data (points, sizes, files), it is not a "
                     "category; split by a field such as the annotators of each image");
-    bool found = false, all_bool = true;
-    for (const ImageLabels& lab : run.labels.images) {
-      for (const auto* obj : {&lab.extra_image, &lab.extra_annotation})
-        if (obj->contains(name) && !obj->at(name).is_null()) {
-          found = true;
-          all_bool = all_bool && obj == &lab.extra_image && obj->at(name).is_boolean();
-        }
-      splitValue(lab, name);  // throws for values that cannot split
+    bool found = false, all_flags = true;
+    for (std::size_t i = 0; i < run.labels.images.size(); ++i) {
+      const ImageLabels& lab = run.labels.images[i];
+      const auto v = splitValue(lab, name);  // throws for values that cannot split
+      if (!v) continue;
+      found = true;
+      all_flags =
+          all_flags && lab.extra_image.contains(name) && lab.extra_image.at(name).is_boolean();
+      field_values[i][name] = *v;
     }
     if (!found)
       throw Error(ErrorCode::InvalidOptions, "split field " + name,
                   "no image of " + config.labels.string() + " has this field");
-    if (!all_bool) split_fields.push_back(name);
+    if (all_flags)
+      for (auto& values : field_values) values.erase(name);
   }
 
   // The images: the labels' first, then those only in the boxes file.
   std::set<std::string> listed;
   bool label_boxes = false;
-  for (const ImageLabels& lab : run.labels.images) {
+  for (std::size_t li = 0; li < run.labels.images.size(); ++li) {
+    const ImageLabels& lab = run.labels.images[li];
     ImageEval im;
     im.file = lab.file_name;
     im.in_labels = true;
@@ -144,8 +148,7 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
     im.table = lab.table;
     for (auto it = lab.extra_image.begin(); it != lab.extra_image.end(); ++it)
       if (it.value().is_boolean()) im.flags[it.key()] = it.value().get<bool>();
-    for (const std::string& name : split_fields)
-      if (const auto v = splitValue(lab, name)) im.fields[name] = *v;
+    im.fields = std::move(field_values[li]);
     const auto flag = [&](const char* k) {
       return im.flags.count(k) ? std::optional<bool>(im.flags[k]) : std::nullopt;
     };
