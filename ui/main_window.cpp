@@ -51,6 +51,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   setObjectName(QStringLiteral("MainWindow"));
   view_ = new LiveView(this);
   setCentralWidget(view_);
+  // The side panels keep the window's full height; a bottom dock (evaluation, 3D view) spans the
+  // live view only, so the joint table is not squeezed to a row when one opens.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
   panel_ = new DetectionPanel(this);
   ui_->panel_dock = new QDockWidget(this);
