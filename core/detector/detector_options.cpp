@@ -53,6 +53,14 @@ const std::vector<ParameterInfo>& table() {
       FJ_PARAM(segmentation.chroma_noise_factor, "segmentation.chroma_noise_factor", T::Real, 0.0,
                50.0, "sigma",
                "The colour change must also exceed this many noise sigmas of the chromaticity"),
+      FJ_PARAM(segmentation.shadow_chroma_threshold, "segmentation.shadow_chroma_threshold",
+               T::Real, 0.0, 1.0, "chromaticity",
+               "A pixel darker than the stored empty table in every channel whose colour differs "
+               "from the table's by less than this is a cast shadow, not hand (0 switches it "
+               "off; not used when the table is estimated from the frame)"),
+      FJ_PARAM(segmentation.shadow_min_brightness, "segmentation.shadow_min_brightness", T::Real,
+               0.0, 1.0, "ratio",
+               "A shadow keeps at least this share of the table's brightness"),
       FJ_PARAM(segmentation.core_ratio_threshold, "segmentation.core_ratio_threshold", T::Real,
                1.01, 8.0, "ratio",
                "A channel ratio beyond this marks certain hand (seed of the boundary refinement)"),

@@ -25,6 +25,12 @@ struct SegmentationOptions {
                                      // as hand: catches nails and pale skin on a white table that
                                      // differ in colour but hardly in intensity (shadows do not)
   double chroma_noise_factor = 3.0;  // ... and by this many noise sigmas of the chromaticity
+  double shadow_chroma_threshold = 0.025;  // a pixel darker than the stored empty table in
+                                           // every channel but of its chromaticity within this
+                                           // (or within noise) is a cast shadow, not hand (0:
+                                           // off; unused against an estimated table)
+  double shadow_min_brightness = 0.3;  // ... if it keeps at least this share of the table's
+                                       // brightness (darker is no shadow)
   double core_ratio_threshold =
       1.6;                        // a channel ratio beyond this marks certain hand: the seed of the
                                   // boundary refinement (shadows and pale nails stay below it)

@@ -120,6 +120,17 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
   // Sa, with d = a_c Sb - b_c Sa.
   const long long chroma_noise =
       std::llround(options.chroma_noise_factor * table.noise_sigma * 1024.0);
+  const long long shadow_k = std::lround(options.shadow_chroma_threshold * 1024.0);
+  const long long shadow_min = std::lround(options.shadow_min_brightness * 1024.0);
+  // Shadow removal as in background subtraction (a shadow darkens the stored empty table and keeps
+  // its chromaticity: Horprasert, Harwood and Davis 1999; Cucchiara et al. 2003). Only against a
+  // stored frame: a table estimated from the border is too coarse a colour reference, and pale
+  // nails on a white table would go with the shadows.
+  const bool shadow_test = shadow_k > 0 && !table.estimated;
+  // Channel c's chromaticity difference, scaled by Sa Sb: a_c Sb - b_c Sa (offset included).
+  auto chromaDiff = [off](const unsigned char* a, const unsigned char* b, int c, int sa, int sb) {
+    return static_cast<long long>(a[c] + off) * sb - static_cast<long long>(b[c] + off) * sa;
+  };
 
   // Bounding box of the changed pixels: outside it the mask stays empty, so the fill and the
   // connected components below need to look only inside it.
@@ -136,17 +147,22 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
       const int s = (c0 & 0xFF) + (c1 & 0xFF) + (c2 & 0xFF);
       out[x] = static_cast<unsigned char>(std::min(s, 255));
       bool fg = s >= threshold;
+      if (fg && shadow_test && a[0] <= b[0] && a[1] <= b[1] && a[2] <= b[2]) {
+        // Darker in every channel: a cast shadow when the colour stays the table's.
+        const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
+        if (sb >= chroma_min_sum && sa * 1024LL >= shadow_min * sb) {
+          const long long d0 = chromaDiff(a, b, 0, sa, sb), d1 = chromaDiff(a, b, 1, sa, sb);
+          fg = std::max({std::abs(d0), std::abs(d1), std::abs(d0 + d1)}) * 1024 >
+               std::max(shadow_k * sb, chroma_noise) * sa;
+        }
+      }
       core[x] = fg && ((c0 | c1 | c2) & RateOfChangeLut::kCoreBit) ? 255 : 0;
       if (!fg && chroma_k > 0) {
         const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
         if (sa >= chroma_min_sum && sb >= chroma_min_sum) {
           const long long lim = std::max(chroma_k * sb, chroma_noise) * sa;
-          auto d = [&](int c) {
-            return static_cast<long long>(a[c] + off) * sb -
-                   static_cast<long long>(b[c] + off) * sa;
-          };
           // The three channels' d sum to Sa Sb - Sb Sa = 0: the third is minus the other two.
-          const long long d0 = d(0), d1 = d(1);
+          const long long d0 = chromaDiff(a, b, 0, sa, sb), d1 = chromaDiff(a, b, 1, sa, sb);
           fg = std::max({std::abs(d0), std::abs(d1), std::abs(d0 + d1)}) * 1024 > lim;
         }
       }

@@ -128,6 +128,63 @@ TEST(Segmentation, SoftShadowIsNotHand) {
   EXPECT_GT(precision, 0.93);
 }
 
+// The hand's drawn frame with the table darkened, colour kept, between its fingers (inside its
+// convex hull, outside the hand) to `factor`: the deep shadow of the slits on a light table.
+cv::Mat shadowBetweenTheFingers(const test::SyntheticHand& h, double factor) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(h.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Point> all;
+  for (const auto& c : contours) all.insert(all.end(), c.begin(), c.end());
+  std::vector<cv::Point> hull;
+  cv::convexHull(all, hull);
+  cv::Mat slits = cv::Mat::zeros(h.mask.size(), CV_8U);
+  cv::fillConvexPoly(slits, hull, cv::Scalar(255));
+  slits.setTo(0, h.mask);
+  cv::Mat img = h.image.clone();
+  cv::Mat dark;
+  img.convertTo(dark, -1, factor);
+  dark.copyTo(img, slits);
+  return img;
+}
+
+TEST(Segmentation, ShadowBetweenTheFingersIsTable) {
+  // Against the stored empty table, the slits' shadow (darker in every channel, the table's colour)
+  // is table: the fingers stay apart. The shadow is deep enough to pass for certain hand by its
+  // ratio alone (1 / 0.55 > core_ratio_threshold), so without the test it joins the hand.
+  const auto h = drawSyntheticHand();
+  const cv::Mat img = shadowBetweenTheFingers(h, 0.55);
+  SegmentationOptions o;
+  const SegmentationResult r =
+      segmentHand(img, storedTable(h.background, 1.5), RateOfChangeLut(o), o);
+  ASSERT_TRUE(r.found);
+  const auto [recall, precision] = overlap(r.mask, h.mask);
+  EXPECT_GT(recall, 0.97);
+  EXPECT_GT(precision, 0.97);
+
+  o.shadow_chroma_threshold = 0.0;  // off: the slits are taken for hand
+  const SegmentationResult off =
+      segmentHand(img, storedTable(h.background, 1.5), RateOfChangeLut(o), o);
+  ASSERT_TRUE(off.found);
+  EXPECT_LT(overlap(off.mask, h.mask).second, 0.9);
+}
+
+TEST(Segmentation, ShadowTestNeedsAStoredTable) {
+  // Against a table estimated from the frame's border the colour reference is too coarse for the
+  // shadow test (pale nails on a white table would go with the shadows): it is not applied, and
+  // the result is the one with the test switched off.
+  const auto h = drawSyntheticHand();
+  const cv::Mat img = shadowBetweenTheFingers(h, 0.55);
+  SegmentationOptions o;
+  const TableModel estimated = estimateTableFromBorder(img, o.border_fraction);
+  ASSERT_TRUE(estimated.estimated);
+  const SegmentationResult on = segmentHand(img, estimated, RateOfChangeLut(o), o);
+  o.shadow_chroma_threshold = 0.0;
+  const SegmentationResult off = segmentHand(img, estimated, RateOfChangeLut(o), o);
+  ASSERT_TRUE(on.found);
+  ASSERT_TRUE(off.found);
+  EXPECT_EQ(cv::countNonZero(on.mask != off.mask), 0);
+}
+
 TEST(Segmentation, ObjectTooSmallForAHand) {
   cv::Mat bg(300, 400, CV_8UC3, cv::Scalar(220, 222, 225));
   cv::Mat img = bg.clone();
