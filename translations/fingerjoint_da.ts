@@ -200,6 +200,14 @@
         <translation>Fjerneste sandsynlige MCP-led fra håndfladens midte</translation>
     </message>
     <message>
+        <source>A pixel darker than the stored empty table in every channel whose colour differs from the table&apos;s by less than this is a cast shadow, not hand (0 switches it off; not used when the table is estimated from the frame)</source>
+        <translation>En pixel, der er mørkere end det gemte tomme bord i alle kanaler, og hvis farve afviger mindre end dette fra bordets, er en kastet skygge, ikke hånd (0 slår det fra; bruges ikke, når bordet er skønnet ud fra billedet)</translation>
+    </message>
+    <message>
+        <source>A shadow keeps at least this share of the table&apos;s brightness</source>
+        <translation>En skygge beholder mindst denne andel af bordets lysstyrke</translation>
+    </message>
+    <message>
         <source>The colour change must also exceed this many noise sigmas of the chromaticity</source>
         <translation>Farveændringen skal også overstige så mange støj-sigma af kromaticiteten</translation>
     </message>

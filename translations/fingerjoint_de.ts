@@ -200,6 +200,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>A pixel darker than the stored empty table in every channel whose colour differs from the table&apos;s by less than this is a cast shadow, not hand (0 switches it off; not used when the table is estimated from the frame)</source>
+        <translation>Ein Pixel, der in jedem Kanal dunkler als der gespeicherte leere Tisch ist und dessen Farbe um weniger als diesen Wert von der des Tisches abweicht, ist ein Schlagschatten, keine Hand (0 schaltet es aus; nicht verwendet, wenn der Tisch aus dem Bild geschätzt wird)</translation>
+    </message>
+    <message>
+        <source>A shadow keeps at least this share of the table&apos;s brightness</source>
+        <translation>Ein Schatten behält mindestens diesen Anteil der Helligkeit des Tisches</translation>
+    </message>
+    <message>
         <source>The colour change must also exceed this many noise sigmas of the chromaticity</source>
         <translation>Die Farbänderung muss auch so viele Rausch-Sigmas der Chromatizität übersteigen</translation>
     </message>

@@ -22,6 +22,12 @@ namespace {
     QT_TRANSLATE_NOOP("DetectorOptions",
                       "Colour change that marks a pixel as hand even without a large intensity "
                       "change (0 switches it off)"),
+    QT_TRANSLATE_NOOP("DetectorOptions",
+                      "A pixel darker than the stored empty table in every channel whose colour "
+                      "differs from the table's by less than this is a cast shadow, not hand (0 "
+                      "switches it off; not used when the table is estimated from the frame)"),
+    QT_TRANSLATE_NOOP("DetectorOptions",
+                      "A shadow keeps at least this share of the table's brightness"),
     QT_TRANSLATE_NOOP(
         "DetectorOptions",
         "A channel ratio beyond this marks certain hand (seed of the boundary refinement)"),
