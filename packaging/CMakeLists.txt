@@ -26,7 +26,7 @@ install(FILES ${FJ_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 # an installed system (`fingerjoint-cli detect --background .../background.png .../hand.png`).
 set(FJ_SAMPLE_DIR ${CMAKE_CURRENT_BINARY_DIR}/sample)
 add_custom_command(OUTPUT ${FJ_SAMPLE_DIR}/images/0001.png ${FJ_SAMPLE_DIR}/backgrounds/0001.png
-  COMMAND fingerjoint-cli synth --count 1 --seed 7 --size 1024x768 --table dark --touching 0 --out ${FJ_SAMPLE_DIR}
+  COMMAND fingerjoint-cli synth --count 1 --seed 7 --size 1024x768 --table dark --touching 0 --overwrite --out ${FJ_SAMPLE_DIR}
   DEPENDS fingerjoint-cli VERBATIM)
 add_custom_target(fj_sample ALL DEPENDS ${FJ_SAMPLE_DIR}/images/0001.png)
 install(FILES ${FJ_SAMPLE_DIR}/images/0001.png DESTINATION ${FJ_DATA_INSTALL_DIR}/samples RENAME hand.png)

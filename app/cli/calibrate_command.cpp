@@ -77,10 +77,19 @@ int runCalibrate(const CalibrateArgs& args, std::ostream& out, std::ostream& err
   for (const std::string& w : report.warnings) err << me << "warning: " << w << "\n";
 
   try {
-    if (args.out.has_parent_path()) {
+    // Every output's folder first: a calibration is not replaced by a run whose other outputs
+    // cannot be written.
+    auto makeFolder = [](const std::filesystem::path& dir) {
+      if (dir.empty()) return;
       std::error_code ec;
-      std::filesystem::create_directories(args.out.parent_path(), ec);
-    }
+      std::filesystem::create_directories(dir, ec);
+      if (!std::filesystem::is_directory(dir))
+        throw core::Error(core::ErrorCode::WriteFailed, dir.string(),
+                          "cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
+    };
+    makeFolder(args.out.parent_path());
+    if (args.ros_dir) makeFolder(*args.ros_dir);
+    if (args.report_json) makeFolder(args.report_json->parent_path());
     c.save(args.out);
     out << "wrote " << args.out.string() << "\n";
     if (args.ros_dir) {

@@ -56,6 +56,7 @@ struct SynthArgs {
   std::string partial = "0";      // probability of a hand partly outside the view
   std::string boards = "12";      // stereo: calibration board pairs
   bool charuco = false;           // stereo: also ChArUco board pairs
+  bool overwrite = false;         // write into a folder that is not empty
   std::filesystem::path out = "synth";
 };
 int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err);

@@ -4,6 +4,7 @@
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
 #include "io/label_compare.h"
+#include "io/json_text.h"
 
 namespace fj::cli {
 
@@ -30,7 +31,7 @@ int runCompareLabels(const CompareLabelsArgs& args, std::ostream& out, std::ostr
     try {
       core::writeFileAtomically(
           *args.json_out,
-          core::comparisonToJson(c, args.a.string(), args.b.string()).dump(2) + "\n");
+          core::jsonText(core::comparisonToJson(c, args.a.string(), args.b.string()), 2) + "\n");
     } catch (const core::Error& e) {
       err << "fingerjoint-cli compare-labels: " << e.what() << "\n";
       return 2;

@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <map>
 #include <ostream>
 
 #include "commands.h"
@@ -7,6 +8,7 @@
 #include "detector/errors.h"
 #include "detector/image_io.h"
 #include "detector/overlay.h"
+#include "io/json_text.h"
 #include "io/result_json.h"
 #include "progress.h"
 
@@ -40,6 +42,7 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
   int failed = 0;
   TerminalProgress progress(err);
   int done = 0;
+  std::map<std::string, int> overlay_names;
   for (const std::string& file : args.images) {
     progress.update(++done, static_cast<int>(args.images.size()), file);
     cv::Mat image;
@@ -62,7 +65,12 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
     }
     images.push_back(core::resultToJson(result, file));
     if (args.overlay_dir) {
-      const fs::path out = *args.overlay_dir / (fs::path(file).stem().string() + "_overlay.png");
+      // Inputs from different folders may share a name: the second gets "_2", and so on, so that
+      // no overlay of this run replaces another.
+      const std::string stem = fs::path(file).stem().string();
+      const int seen = ++overlay_names[stem];
+      const std::string name = seen == 1 ? stem : stem + "_" + std::to_string(seen);
+      const fs::path out = *args.overlay_dir / (name + "_overlay.png");
       try {
         core::saveImage(out, core::drawOverlay(image, result));
       } catch (const Error& e) {
@@ -73,7 +81,7 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
   }
   progress.finish();
   try {
-    core::writeFileAtomically(args.json_out, core::resultsDocument(images).dump(2) + "\n");
+    core::writeFileAtomically(args.json_out, core::jsonText(core::resultsDocument(images), 2) + "\n");
   } catch (const Error& e) {
     err << "fingerjoint-cli detect: " << e.what() << "\n";
     return 2;

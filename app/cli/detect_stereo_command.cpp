@@ -13,6 +13,7 @@
 #include "stereo/stereo_accuracy.h"
 #include "stereo/stereo_detector.h"
 #include "stereo/stereo_json.h"
+#include "io/json_text.h"
 
 namespace fj::cli {
 namespace {
@@ -156,7 +157,9 @@ int runDetectStereo(const DetectStereoArgs& args, std::ostream& out, std::ostrea
   try {
     core::writeFileAtomically(
         args.json_out,
-        core::stereoDocument(entries, calibration_file.string(), stereo->calibration()).dump(2) +
+        core::jsonText(core::stereoDocument(entries, calibration_file.string(),
+                                            stereo->calibration()),
+                       2) +
             "\n");
   } catch (const Error& e) {
     err << me << e.what() << "\n";

@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
   s->add_option("--partial", synth.partial, "Probability of a hand partly outside the view");
   s->add_option("--boards", synth.boards, "Stereo: number of chessboard pairs (default 12)");
   s->add_flag("--charuco", synth.charuco, "Stereo: also ChArUco board pairs");
-  s->add_option("--out", synth_out, "Output folder (default ./synth)");
+  s->add_option("--out", synth_out, "Output folder (default ./synth; must be new or empty)");
+  s->add_flag("--overwrite", synth.overwrite,
+              "Write into an output folder that is not empty (same-named files are replaced)");
 
   fj::cli::CalibrateArgs calibrate;
   std::string cal_ros, cal_table, cal_robot, cal_report;

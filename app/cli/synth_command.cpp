@@ -23,6 +23,7 @@
 #include "synth/generator.h"
 #include "synth/stereo.h"
 #include "synth/synth_json.h"
+#include "io/json_text.h"
 
 namespace fj::cli {
 namespace {
@@ -126,6 +127,12 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
     if (args.charuco && !core::charucoAvailable())
       throw BadArgument{"--charuco needs OpenCV's aruco module, which this build lacks"};
     if (args.out.empty()) throw BadArgument{"--out must name a folder"};
+    // A set written over another would replace its labels and leave its other frames behind.
+    std::error_code ec;
+    if (!args.overwrite && fs::is_directory(args.out, ec) && !fs::is_empty(args.out, ec))
+      throw BadArgument{"--out " + args.out.string() +
+                        " is not empty: name a new folder, or add --overwrite to write into it "
+                        "(files of the same names are replaced, others stay)"};
     options.check();
   } catch (const BadArgument& e) {
     err << "fingerjoint-cli synth: " << e.message << "\n";
@@ -223,11 +230,12 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
         board_entries.push_back(std::move(b));
       }
     }
-    core::writeFileAtomically(dir / "truth.json",
-                              core::stereoTruth(pairs, board_entries, run, "calibration.yaml",
-                                                "background_left.png", "background_right.png")
-                                      .dump(1) +
-                                  "\n");
+    core::writeFileAtomically(
+        dir / "truth.json",
+        core::jsonText(core::stereoTruth(pairs, board_entries, run, "calibration.yaml",
+                                         "background_left.png", "background_right.png"),
+                       1) +
+            "\n");
     out << "fingerjoint-cli synth: wrote " << count << " stereo pairs, " << board_entries.size()
         << " board pairs, calibration.yaml and " << (dir / "truth.json").string() << "\n";
     return 0;

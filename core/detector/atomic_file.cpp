@@ -14,8 +14,36 @@
 
 namespace fj::core {
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
+namespace {
+
+// Where the content really goes: a symbolic link is followed (the link stays and the file it
+// names is replaced), and anything that is not a regular file (a folder, a device such as
+// /dev/full, a pipe) is refused rather than replaced by a file.
+std::filesystem::path writeTarget(const std::filesystem::path& requested) {
   namespace fs = std::filesystem;
+  if (requested.empty()) throw Error(ErrorCode::WriteFailed, "output", "no file name given");
+  fs::path path = requested;
+  std::error_code ec;
+  for (int depth = 0; fs::is_symlink(fs::symlink_status(path, ec)); ++depth) {
+    if (depth == 16)
+      throw Error(ErrorCode::WriteFailed, requested.string(), "too many symbolic links");
+    const fs::path target = fs::read_symlink(path, ec);
+    if (ec) break;
+    path = target.is_absolute() ? target : path.parent_path() / target;
+  }
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw Error(ErrorCode::WriteFailed, requested.string(),
+                fs::is_directory(st) ? "is a folder, not a file"
+                                     : "is not a regular file (a device or a pipe): not replaced");
+  return path;
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::filesystem::path& requested, std::string_view content) {
+  namespace fs = std::filesystem;
+  const fs::path path = writeTarget(requested);
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
   std::string name = ".";
@@ -24,12 +52,12 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
   auto fail = [&](const std::string& what) {
     const std::string reason = what + ": " + std::strerror(errno);
     ::unlink(tmp.c_str());
-    throw Error(ErrorCode::WriteFailed, path.string(), reason);
+    throw Error(ErrorCode::WriteFailed, requested.string(), reason);
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0)
     throw Error(
-        ErrorCode::WriteFailed, path.string(),
+        ErrorCode::WriteFailed, requested.string(),
         std::string("cannot create a file in ") + dir.string() + ": " + std::strerror(errno));
   const char* p = content.data();
   std::size_t left = content.size();
@@ -57,6 +85,16 @@ std::string readFile(const std::filesystem::path& path) {
     throw Error(ErrorCode::FileNotFound, path.string(), "no such file");
   if (std::filesystem::is_directory(path, ec))
     throw Error(ErrorCode::FileUnreadable, path.string(), "is a folder, not a file");
+  // A pipe would block the program until something writes to it, a device such as /dev/zero
+  // never ends.
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(ErrorCode::FileUnreadable, path.string(),
+                "is not a regular file (a device, a pipe or a socket)");
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{1} << 30;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxBytes)
+    throw Error(ErrorCode::FileUnreadable, path.string(),
+                "is " + std::to_string(size >> 20) + " MiB, more than the 1024 MiB this reads");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::FileUnreadable, path.string(), "cannot open for reading");
   std::ostringstream ss;

@@ -8,11 +8,13 @@
 namespace fj::core {
 
 // Writes `content` to a temporary file beside `path`, flushes it to disk and renames it over
-// `path`. Throws Error(WriteFailed) naming the path when any step fails; the old file is then
-// untouched.
+// `path`. A symbolic link is followed (the file it names is replaced, the link stays); a path that
+// names a folder, a device or a pipe is refused. Throws Error(WriteFailed) naming the path when any
+// step fails; the old file is then untouched.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
-// Reads a whole file. Throws Error(FileNotFound / FileUnreadable) naming the path.
+// Reads a whole regular file of at most 1 GiB (a pipe or a device is refused: it could block or
+// never end). Throws Error(FileNotFound / FileUnreadable) naming the path.
 std::string readFile(const std::filesystem::path& path);
 
 }  // namespace fj::core

@@ -37,10 +37,12 @@ void blockMeansRow(const unsigned short* column_sum, const unsigned char* mean_o
 
 cv::Mat decimate(const cv::Mat& bgr, int scale) {
   if (scale <= 1) return bgr;
-  CV_Assert(bgr.type() == CV_8UC3 && scale <= 16);  // 16 x 16 x 255 still fits 16 bits
+  CV_Assert(bgr.type() == CV_8UC3);
   const int w = bgr.cols / scale, h = bgr.rows / scale;
   cv::Mat out;
-  if (scale == 2) {
+  if (scale == 2 || scale > 16) {
+    // Beyond 16 the column sums below would overflow 16 bits (16 x 16 x 255 still fits); such
+    // factors (frames over 6000 px wide) are rare enough for OpenCV's generic area path.
     // OpenCV vectorises its 2x2 area path (and rounds it half up); larger factors fall back to a
     // per-pixel loop over all scale x scale source offsets, which the separable sums below beat.
     cv::resize(bgr(cv::Rect(0, 0, w * scale, h * scale)), out, cv::Size(w, h), 0, 0,

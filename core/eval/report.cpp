@@ -10,6 +10,7 @@
 #include "detector/errors.h"
 #include "detector/image_io.h"
 #include "detector/overlay.h"
+#include "io/json_text.h"
 
 namespace fj::core {
 namespace {
@@ -658,7 +659,7 @@ void prepareReportFolder(const fs::path& dir) {
 }
 
 void writeReport(const EvalRun& run, const ReportFiles& files, const fs::path& dir) {
-  writeFileAtomically(dir / "report.json", reportJson(run, files).dump(2) + "\n");
+  writeFileAtomically(dir / "report.json", jsonText(reportJson(run, files), 2) + "\n");
   writeFileAtomically(dir / "per_joint.csv", perJointCsv(run.summary));
   if (run.summary.jitter) writeFileAtomically(dir / "jitter.csv", jitterCsv(run.summary));
   writeFileAtomically(dir / "report.md", reportMarkdown(run, files));

@@ -1,9 +1,11 @@
 #include "geometry/pinhole_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "detector/errors.h"
+#include "detector/image_io.h"
 
 namespace fj::core {
 
@@ -134,10 +136,27 @@ void PinholeCamera::check(const std::string& subject, const std::string& key_pre
   if (image_size.width <= 0) fail("image_width", "must be positive, is " + num(image_size.width));
   if (image_size.height <= 0)
     fail("image_height", "must be positive, is " + num(image_size.height));
+  if (image_size.width > kMaxImageSide)
+    fail("image_width", "must be at most " + num(kMaxImageSide) +
+                            " px (the largest image the detector reads), is " +
+                            num(image_size.width));
+  if (image_size.height > kMaxImageSide)
+    fail("image_height", "must be at most " + num(kMaxImageSide) +
+                             " px (the largest image the detector reads), is " +
+                             num(image_size.height));
   if (!std::isfinite(fx) || !std::isfinite(fy) || !std::isfinite(cx) || !std::isfinite(cy))
     fail("camera_matrix", "contains a non-finite number");
   if (!(fx > 0.0)) fail("camera_matrix", "focal length fx = " + num(fx) + " must be positive");
   if (!(fy > 0.0)) fail("camera_matrix", "focal length fy = " + num(fy) + " must be positive");
+  // From a fisheye's (about a third of the image width) to a long telephoto's: outside that the
+  // numbers are not a camera's (a unit mix-up, a hand-edited file).
+  const double side = std::max(image_size.width, image_size.height);
+  for (const auto& [name, f] : {std::pair{"fx", fx}, std::pair{"fy", fy}})
+    if (f < 0.05 * side || f > 100.0 * side)
+      fail("camera_matrix", std::string("focal length ") + name + " = " + num(f) +
+                                " px is implausible for a " + num(image_size.width) + "x" +
+                                num(image_size.height) + " image (expected " + num(0.05 * side) +
+                                " to " + num(100.0 * side) + " px)");
   if (cx < -0.5 || cx > image_size.width - 0.5 || cy < -0.5 || cy > image_size.height - 0.5)
     fail("camera_matrix", "principal point (" + num(cx) + ", " + num(cy) +
                               ") px lies outside the " + num(image_size.width) + "x" +

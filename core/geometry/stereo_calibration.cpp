@@ -126,6 +126,15 @@ void checkRotation(const Eigen::Matrix3d& R, const std::string& subject, const s
   if (!issue.ok()) failIssue(issue, subject, key);
 }
 
+// The distance between the two cameras: from 1 mm (two lenses of one stereo module) to 10 m. A
+// shorter one cannot triangulate anything at table distance (the same camera twice, say).
+void checkBaseline(const Eigen::Vector3d& T, const std::string& subject) {
+  const double b = T.norm();
+  if (!(b >= 1.0 && b <= 10000.0))
+    fail(subject, "T",
+         "baseline " + num(b) + " mm is implausible (expected 1 mm to 10 m between the cameras)");
+}
+
 PinholeCamera readCamera(const cv::FileStorage& fs, const std::string& subject,
                          const std::string& prefix) {
   PinholeCamera cam;
@@ -229,7 +238,7 @@ void StereoCalibration::check(const std::string& subject) const {
              num(left.image_size.height));
   checkRotation(R, subject, "R");
   if (!T.allFinite()) fail(subject, "T", "contains a non-finite number");
-  if (!(T.norm() > 0.0)) fail(subject, "T", "baseline is zero");
+  checkBaseline(T, subject);
   checkRigidTransform(table_to_left, subject, "table_to_left");
   checkRigidTransform(table_to_robot, subject, "table_to_robot");
 }
@@ -284,7 +293,7 @@ StereoCalibration StereoCalibration::fromYaml(const std::string& text, const std
   c.R = readMatrix(fs, subject, "R", 3, 3);
   checkRotation(c.R, subject, "R");
   c.T = readMatrix(fs, subject, "T", 3, 1, true);
-  if (!(c.T.norm() > 0.0)) fail(subject, "T", "baseline is zero");
+  checkBaseline(c.T, subject);
   c.table_to_left = readMatrix(fs, subject, "table_to_left", 4, 4);
   checkRigidTransform(c.table_to_left, subject, "table_to_left");
   c.table_to_robot = readMatrix(fs, subject, "table_to_robot", 4, 4);

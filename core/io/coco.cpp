@@ -7,6 +7,7 @@
 
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
+#include "io/json_text.h"
 
 namespace fj::core {
 namespace {
@@ -418,7 +419,7 @@ std::string CocoDataset::toJson() const {
   for (const auto& [a, b] : handSkeleton()) sk.push_back(json::array({a + 1, b + 1}));
   cat["skeleton"] = sk;
   root["categories"] = json::array({cat});
-  return root.dump(2) + "\n";
+  return jsonText(root, 2) + "\n";
 }
 
 void CocoDataset::save(const std::filesystem::path& path) const {

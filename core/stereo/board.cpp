@@ -223,7 +223,9 @@ std::string BoardSpec::toString() const {
 }
 
 void BoardSpec::check() const {
-  const int min_side = type == BoardType::Chessboard ? 2 : 3;
+  // OpenCV's chessboard detector needs more than 2 inner corners along each side; a ChArUco board
+  // of 3 x 3 squares has 2 x 2 inner corners.
+  const int min_side = 3;
   const char* unit = type == BoardType::Chessboard ? "inner corners" : "squares";
   if (size.width < min_side || size.height < min_side)
     bad(std::string("needs at least ") + std::to_string(min_side) + " " + unit + " per side, got " +
@@ -231,11 +233,11 @@ void BoardSpec::check() const {
   if (size.width > 100 || size.height > 100)
     bad(std::string("at most 100 ") + unit + " per side, got " + std::to_string(size.width) + "x" +
         std::to_string(size.height));
-  if (!(square_mm > 0.0 && square_mm < 1000.0))
-    bad("the square side must be in (0, 1000) mm, got " + shortNumber(square_mm));
+  if (!(square_mm >= 1.0 && square_mm < 1000.0))
+    bad("the square side must be in [1, 1000) mm, got " + shortNumber(square_mm));
   if (type == BoardType::Charuco) {
-    if (!(marker_mm > 0.0 && marker_mm < square_mm))
-      bad("the marker side must be positive and smaller than the square side, got " +
+    if (!(marker_mm >= 0.5 && marker_mm < square_mm))
+      bad("the marker side must be at least 0.5 mm and smaller than the square side, got " +
           shortNumber(marker_mm) + " mm for " + shortNumber(square_mm) + " mm squares");
     const DictionaryInfo* d = findDictionary(dictionary);
     if (!d) bad("unknown ArUco dictionary '" + dictionary + "' (e.g. DICT_4X4_50, DICT_5X5_100)");

@@ -11,6 +11,7 @@
 
 #include "detector/errors.h"
 #include "detector/image_io.h"
+#include "io/json_text.h"
 
 namespace fj::core {
 namespace {
@@ -575,7 +576,7 @@ std::string calibrationReportJson(const CalibrationReport& report) {
     pairs.push_back(e);
   }
   j["pairs"] = pairs;
-  return j.dump(2) + "\n";
+  return jsonText(j, 2) + "\n";
 }
 
 }  // namespace fj::core

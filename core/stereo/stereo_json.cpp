@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "io/result_json.h"
+#include "io/json_text.h"
 
 namespace fj::core {
 namespace {
@@ -176,7 +177,7 @@ std::string robotHelloMessage() {
   j["version"] = kRobotProtocolVersion;
   j["frame_id"] = "robot_base";
   j["units"] = "mm";
-  return j.dump();
+  return jsonText(j);
 }
 
 std::string robotTargetsMessage(const StereoResult& r, const Eigen::Matrix4d& table_to_robot,
@@ -211,7 +212,7 @@ std::string robotTargetsMessage(const StereoResult& r, const Eigen::Matrix4d& ta
     targets.push_back(e);
   }
   j["targets"] = targets;
-  return j.dump();
+  return jsonText(j);
 }
 
 json targetsDocument(const StereoResult& r, const Eigen::Matrix4d& table_to_robot,

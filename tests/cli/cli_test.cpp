@@ -218,3 +218,54 @@ TEST(CliDetect, UnwritableJsonTargetIsAnError) {
 
 }  // namespace
 }  // namespace fj::test
+
+namespace fj::test {
+namespace {
+
+TEST(CliDetect, VeryWideImageIsProcessedNotAborted) {
+  // 7000 px wide: decimated by a factor of 18, beyond the fast path's 16 (it used to abort).
+  TempDir dir;
+  drawHandPair(dir / "hand.png", dir / "bg.png");
+  cv::imwrite((dir / "wide.png").string(), cv::Mat(64, 7000, CV_8UC3, cv::Scalar(40, 40, 40)));
+  const auto r = run(kCli + " detect --json " + quote(dir / "out.json") + " " +
+                     quote(dir / "wide.png") + " " + quote(dir / "hand.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const json j = readJson(dir / "out.json");
+  ASSERT_EQ(j["images"].size(), 2u);
+  EXPECT_EQ(j["images"][0]["width"], 7000);
+  EXPECT_EQ(j["images"][0]["status"], "no_hand");
+  EXPECT_NE(j["images"][1]["status"], "error");
+}
+
+TEST(CliDetect, FileNameThatIsNotUtf8IsReportedNotAborted) {
+  // A Latin-1 file name (byte 0xFF): the JSON holds U+FFFD in its place, the others still run.
+  TempDir dir;
+  drawHandPair(dir / "hand.png", dir / "bg.png");
+  const std::string latin1 = (dir / "h\xff.png").string();
+  std::filesystem::copy_file(dir / "hand.png", latin1);
+  const auto r = run(kCli + " detect --json " + quote(dir / "out.json") + " " + quote(latin1) +
+                     " " + quote(dir / "hand.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const json j = readJson(dir / "out.json");
+  ASSERT_EQ(j["images"].size(), 2u);
+  EXPECT_NE(j["images"][0]["file"].get<std::string>().find("h\xef\xbf\xbd.png"),
+            std::string::npos);
+  EXPECT_NE(j["images"][0]["status"], "error");
+}
+
+TEST(CliDetect, OverlaysOfSameNamedInputsDoNotReplaceEachOther) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "a");
+  std::filesystem::create_directories(dir / "b");
+  drawHandPair(dir / "a" / "x.png", dir / "bg.png");
+  drawHandPair(dir / "b" / "x.png", dir / "bg.png", {400, 300});
+  const auto r = run(kCli + " detect --json " + quote(dir / "out.json") + " --overlay " +
+                     quote(dir / "ov") + " " + quote(dir / "a" / "x.png") + " " +
+                     quote(dir / "b" / "x.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(cv::imread((dir / "ov" / "x_overlay.png").string()).cols, 320);
+  EXPECT_EQ(cv::imread((dir / "ov" / "x_2_overlay.png").string()).cols, 400);
+}
+
+}  // namespace
+}  // namespace fj::test

@@ -1,5 +1,6 @@
 fj_add_gtest(fj_core_tests
   SOURCES
+    atomic_file_test.cpp
     detector_options_test.cpp
     detector_test.cpp
     hand_frame_test.cpp

@@ -46,8 +46,13 @@ TEST(BoardSpec, RejectsMalformedSpecsNamingTheProblem) {
   EXPECT_NE(message("chessboard:9by6:25mm").find("COLSxROWS"), std::string::npos);
   EXPECT_NE(message("chessboard:9x6:wide").find("length in mm"), std::string::npos);
   EXPECT_NE(message("chessboard:9x6").find("chessboard:COLSxROWS"), std::string::npos);
-  EXPECT_NE(message("chessboard:1x6:25mm").find("at least 2"), std::string::npos);
+  EXPECT_NE(message("chessboard:1x6:25mm").find("at least 3"), std::string::npos);
+  // OpenCV's detector refuses 2 inner corners along a side (it used to abort the calibration).
+  EXPECT_NE(message("chessboard:2x6:25mm").find("at least 3"), std::string::npos);
+  EXPECT_NE(message("chessboard:9x2:25mm").find("at least 3"), std::string::npos);
   EXPECT_NE(message("chessboard:9x6:0mm").find("square side"), std::string::npos);
+  EXPECT_NE(message("chessboard:9x6:1e-300mm").find("square side"), std::string::npos);
+  EXPECT_NE(message("charuco:9x6:25mm:1e-300mm").find("marker side"), std::string::npos);
   EXPECT_NE(message("charuco:10x7:25mm:30mm").find("smaller than the square"), std::string::npos);
   EXPECT_NE(message("charuco:10x7:25mm:18mm:DICT_9X9").find("unknown ArUco dictionary"),
             std::string::npos);

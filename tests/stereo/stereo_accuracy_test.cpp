@@ -148,15 +148,15 @@ void check(const Run& run, const std::string& table, Bounds bounds) {
 }
 
 TEST(StereoAccuracy, GeneratedPairsOnADarkTable) {
-  // Measured: median 1.73 mm, along-finger truth 90 % within 2.18 mm (14 pairs).
+  // Measured: 10 of 14 pairs triangulated, median 2.06 mm; along-finger truth: median 0.65 mm,
+  // 90 % within 2.43 mm.
   check(runTable(TableChoice::Dark, pairsPerTable(14), 501), "dark", {0.85, 3.0, 0.6});
 }
 
 TEST(StereoAccuracy, GeneratedPairsOnALightTable) {
-  // Measured with 60 pairs: 7 triangulated, 72 joints, median 2.08 mm, 90 % within 4.32 mm;
-  // along-finger truth: median 0.48 mm (as fingerjoint-cli synth --stereo --count 60 --seed 502
-  // --table light, then detect-stereo --truth, reports). With 40 pairs only 29 joints remain
-  // (3 pairs), too few for the statistics.
+  // Measured with 60 pairs: 30 triangulated, 393 joints, median 2.01 mm, 90 % within 6.00 mm;
+  // along-finger truth: median 0.67 mm, 90 % within 2.36 mm (as fingerjoint-cli synth --stereo
+  // --count 60 --seed 502 --table light, then detect-stereo --truth, reports).
   check(runTable(TableChoice::Light, pairsPerTable(60), 502), "light", {0.7, 3.5, 0.45});
 }
 

@@ -121,6 +121,19 @@ TEST(SynthCli, MonoWritesImagesBackgroundsAndCocoLabels) {
   const cv::Mat a = cv::imread((out / "images" / "0001.png").string());
   const cv::Mat b = cv::imread((again / "images" / "0001.png").string());
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  // A folder that holds a set is not written over without --overwrite: its labels stay.
+  const std::string labels_before = readJson(out / "labels.json").dump();
+  const Result refused = runCli("synth --count 1 --seed 3 --size 320x240 --out \"" +
+                                    out.string() + "\"",
+                                tmp.path());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("not empty"), std::string::npos) << refused.err;
+  EXPECT_EQ(readJson(out / "labels.json").dump(), labels_before);
+  const Result forced = runCli("synth --count 1 --seed 3 --size 320x240 --overwrite --out \"" +
+                                   out.string() + "\"",
+                               tmp.path());
+  EXPECT_EQ(forced.code, 0) << forced.err;
+  EXPECT_EQ(readJson(out / "labels.json")["images"].size(), 1u);
 }
 
 TEST(SynthCli, SequenceKeepsOneHand) {

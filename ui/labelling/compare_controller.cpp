@@ -11,6 +11,7 @@
 #include "labelling/label_document.h"
 #include "labelling/label_edits.h"
 #include "labelling/labelling_prompts.h"
+#include "io/json_text.h"
 
 namespace fj::ui::labelling {
 
@@ -136,8 +137,9 @@ void CompareController::saveReport() {
                                           tr("JSON (*.json)"));
   if (file.isEmpty()) return;
   const std::string text =
-      core::comparisonToJson(*report_, doc_->labelsPath().toStdString(), other_path_.toStdString())
-          .dump(2) +
+      core::jsonText(core::comparisonToJson(*report_, doc_->labelsPath().toStdString(),
+                                            other_path_.toStdString()),
+                     2) +
       "\n";
   QSaveFile f(file);
   if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) < 0 ||

@@ -5,6 +5,7 @@
 #include <QSaveFile>
 
 #include "stereo/stereo_json.h"
+#include "io/json_text.h"
 
 namespace fj::ui {
 
@@ -16,8 +17,9 @@ QString exportTargets(const QString& path, const core::StereoResult& result,
   if (result.targets.empty())
     return tr("There are no scan targets to export yet: hold the hand still until it is stable.");
   const QByteArray text = QByteArray::fromStdString(
-      core::targetsDocument(result, table_to_robot, QDateTime::currentMSecsSinceEpoch(), options)
-          .dump(2) +
+      core::jsonText(core::targetsDocument(result, table_to_robot,
+                                           QDateTime::currentMSecsSinceEpoch(), options),
+                     2) +
       "\n");
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly))

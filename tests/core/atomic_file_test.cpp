@@ -1,0 +1,88 @@
+// Files users care about: written atomically, never in place of something that is not a file;
+// read only from regular files.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "detector/atomic_file.h"
+#include "detector/errors.h"
+
+namespace fj::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+class AtomicFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fj_atomic_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  static std::string contents(const fs::path& p) {
+    std::ifstream in(p);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  // The message of the Error that `f` throws, or "" (a test failure) when it throws none.
+  template <class F>
+  static std::string errorOf(F f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no error";
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(AtomicFile, ReplacesTheFileAndLeavesNoTemporaryBehind) {
+  const fs::path p = dir_ / "out.json";
+  writeFileAtomically(p, "old");
+  writeFileAtomically(p, "new");
+  EXPECT_EQ(contents(p), "new");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(AtomicFile, FollowsASymbolicLinkAndKeepsIt) {
+  writeFileAtomically(dir_ / "real.json", "old");
+  fs::create_symlink("real.json", dir_ / "link.json");
+  writeFileAtomically(dir_ / "link.json", "new");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "link.json")));
+  EXPECT_EQ(contents(dir_ / "real.json"), "new");
+}
+
+TEST_F(AtomicFile, RefusesToReplaceAPipeOrAFolder) {
+  const fs::path fifo = dir_ / "pipe.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_NE(errorOf([&] { writeFileAtomically(fifo, "x"); }).find("not a regular file"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(fs::status(fifo)));  // still the pipe
+  fs::create_directories(dir_ / "folder");
+  EXPECT_NE(errorOf([&] { writeFileAtomically(dir_ / "folder", "x"); }).find("is a folder"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { writeFileAtomically("", "x"); }).find("no file name"),
+            std::string::npos);
+}
+
+TEST_F(AtomicFile, ReadsOnlyRegularFiles) {
+  const fs::path fifo = dir_ / "in.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  // A pipe with no writer would block the reader for ever; it is refused at once.
+  EXPECT_NE(errorOf([&] { readFile(fifo); }).find("not a regular file"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readFile("/dev/zero"); }).find("not a regular file"),
+            std::string::npos);
+  writeFileAtomically(dir_ / "a.txt", "abc");
+  EXPECT_EQ(readFile(dir_ / "a.txt"), "abc");
+}
+
+}  // namespace
+}  // namespace fj::core
