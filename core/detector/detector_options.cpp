@@ -272,7 +272,7 @@ DetectorOptions DetectorOptions::fromYaml(const std::string& text, const std::st
   if (root.empty() || !root.isMap())
     throw Error(ErrorCode::InvalidOptions, subject,
                 "missing the top-level map 'fingerjoint_detector_options'");
-  std::set<std::string> groups;
+  std::set<std::string> groups, seen_groups, seen_keys;
   for (const auto& p : table()) groups.insert(std::string(p.group()));
   for (auto it = root.begin(); it != root.end(); ++it) {
     const cv::FileNode group = *it;
@@ -282,8 +282,15 @@ DetectorOptions DetectorOptions::fromYaml(const std::string& text, const std::st
         throw Error(ErrorCode::InvalidOptions, subject, "unsupported options version");
       continue;
     }
-    if (!groups.count(gname) || !group.isMap())
+    if (!groups.count(gname))
       throw Error(ErrorCode::InvalidOptions, subject, "unknown option group '" + gname + "'");
+    if (!group.isMap())
+      throw Error(ErrorCode::InvalidOptions, subject,
+                  "option group '" + gname + "' must be a map of 'name: value' lines, found " +
+                      (group.isSeq() ? "a sequence" : "a single value"));
+    if (!seen_groups.insert(gname).second)
+      throw Error(ErrorCode::InvalidOptions, subject,
+                  "option group '" + gname + "' is given twice");
     for (auto jt = group.begin(); jt != group.end(); ++jt) {
       const cv::FileNode value = *jt;
       const std::string key = gname + "." + value.name();
@@ -291,9 +298,28 @@ DetectorOptions DetectorOptions::fromYaml(const std::string& text, const std::st
       for (const auto& p : table())
         if (p.key == key) info = &p;
       if (!info) throw Error(ErrorCode::InvalidOptions, subject, "unknown option '" + key + "'");
+      if (!seen_keys.insert(key).second)
+        throw Error(ErrorCode::InvalidOptions, subject, "option '" + key + "' is given twice");
       if (!value.isReal() && !value.isInt())
         throw Error(ErrorCode::InvalidOptions, subject, "option '" + key + "' must be a number");
-      info->set(o, static_cast<double>(value));
+      // The value as written, checked before it is stored (an integer option would otherwise
+      // wrap a huge value round, a boolean take any number for "on").
+      const double v = static_cast<double>(value);
+      const auto written = [&] {
+        std::ostringstream os;
+        os << v;
+        return os.str();
+      };
+      if (info->type == ParameterInfo::Type::Boolean && v != 0.0 && v != 1.0)
+        throw Error(ErrorCode::InvalidOptions, subject,
+                    "option '" + key + "' must be 0 (off) or 1 (on), is " + written());
+      if (info->type == ParameterInfo::Type::Integer &&
+          (!std::isfinite(v) || v != std::floor(v) || v < info->min || v > info->max))
+        throw Error(ErrorCode::InvalidOptions, subject,
+                    "option '" + key + "' must be a whole number in [" +
+                        std::to_string(static_cast<long long>(info->min)) + ", " +
+                        std::to_string(static_cast<long long>(info->max)) + "], is " + written());
+      info->set(o, v);
     }
   }
   try {

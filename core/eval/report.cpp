@@ -656,6 +656,28 @@ void prepareReportFolder(const fs::path& dir) {
   const fs::path probe = dir / ".fingerjoint-write-test";
   writeFileAtomically(probe, "");
   fs::remove(probe, ec);
+  // The plots and overlays an earlier run recorded in its report.json go, so that the folder never
+  // mixes two runs (this one may draw fewer of them). Nothing else in the folder is touched.
+  const fs::path old_report = dir / "report.json";
+  if (!fs::is_regular_file(old_report, ec)) return;
+  try {
+    const json old = json::parse(readFile(old_report));
+    std::vector<std::string> written;
+    if (old.contains("plots") && old["plots"].is_array())
+      for (const json& p : old["plots"])
+        if (p.is_string()) written.push_back(p.get<std::string>());
+    if (old.contains("worst") && old["worst"].is_array())
+      for (const json& w : old["worst"])
+        if (w.is_object() && w.contains("overlay") && w["overlay"].is_string())
+          written.push_back(w["overlay"].get<std::string>());
+    for (const std::string& rel : written) {
+      const fs::path p = fs::path(rel).lexically_normal();
+      if (rel.empty() || p.is_absolute() || p.begin()->string() == "..") continue;
+      fs::remove(dir / p, ec);
+    }
+  } catch (const std::exception&) {
+    // Not a report this program wrote: leave the folder as it is.
+  }
 }
 
 void writeReport(const EvalRun& run, const ReportFiles& files, const fs::path& dir) {

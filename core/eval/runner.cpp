@@ -213,7 +213,7 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
       im.missing = true;
       im.error = path.string() + ": no such file";
     } else if (!bg.error.empty()) {
-      im.error = bg.error;
+      im.error = path.string() + ": " + bg.error;
     } else {
       try {
         image = loadImage(path);
@@ -227,7 +227,12 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
           have_background = false;
         } else if (!have_background || bg.path != current_background) {
           have_background = false;
-          detector.setBackground(loadImage(bg.path));
+          try {
+            detector.setBackground(loadImage(bg.path));
+          } catch (const Error& e) {
+            // Name the image as well: a bad background shows up once per image that uses it.
+            throw Error(e.code(), path.string(), std::string("its background ") + e.what());
+          }
           current_background = bg.path;
           have_background = true;
         }

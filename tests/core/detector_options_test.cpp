@@ -45,5 +45,36 @@ TEST(DetectorOptions, MalformedYamlIsRefused) {
   EXPECT_THROW(DetectorOptions::fromYaml("", "empty.yaml"), Error);
 }
 
+// The message of the error fromYaml throws for `body` (the lines under the top-level map).
+std::string yamlError(const std::string& body) {
+  try {
+    DetectorOptions::fromYaml("%YAML:1.0\n---\nfingerjoint_detector_options:\n" + body, "o.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted: " << body;
+  return "";
+}
+
+TEST(DetectorOptions, ValuesAreCheckedAsWritten) {
+  // A group written as a list is not an "unknown group".
+  EXPECT_NE(yamlError("  segmentation: [1, 2]\n").find("must be a map"), std::string::npos);
+  // An integer option given a huge or fractional value, a boolean any number but 0 and 1.
+  EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 1e30\n")
+                .find("whole number in [1, 15], is 1e+30"),
+            std::string::npos);
+  // (OpenCV reads an integer beyond 32 bits wrapped round; it is still refused.)
+  EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 5000000000\n").find("whole number"),
+            std::string::npos);
+  EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 2.5\n").find("whole number"),
+            std::string::npos);
+  EXPECT_NE(yamlError("  segmentation:\n    refine_boundary: 5\n").find("0 (off) or 1 (on)"),
+            std::string::npos);
+  // Given twice: the second would silently win.
+  EXPECT_NE(yamlError("  segmentation:\n    ratio_threshold: 1.3\n    ratio_threshold: 1.4\n")
+                .find("given twice"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace fj::core

@@ -148,6 +148,35 @@ TEST(CliEval, GlobalBackgroundNoVerifyAndNoPlots) {
   EXPECT_NE(r.out.find("evaluated 1 of 1 images"), std::string::npos) << r.out;
 }
 
+TEST(CliEval, ASecondRunInTheSameFolderLeavesNothingOfTheFirst) {
+  // The plots and overlays the first run recorded go; a file of the user's stays.
+  test::TempFolder tmp;
+  const fs::path labels = makeDataset(tmp / "set", 2, false);
+  const std::string eval = kCli + " eval --labels " + quote(labels) + " --report " + quote(tmp / "r");
+  ASSERT_EQ(test::run(eval + " --worst 1", tmp.path()).exit_code, 0);
+  const json first = readJson(tmp / "r" / "report.json");
+  ASSERT_FALSE(first["plots"].empty());
+  ASSERT_FALSE(first["worst"].empty());
+  test::spit(tmp / "r" / "notes.txt", "mine");
+  const auto r = test::run(eval + " --no-plots --worst 0", tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& p : first["plots"])
+    EXPECT_FALSE(fs::exists(tmp / "r" / p.get<std::string>())) << p;
+  EXPECT_FALSE(fs::exists(tmp / "r" / first["worst"][0]["overlay"].get<std::string>()));
+  EXPECT_TRUE(fs::exists(tmp / "r" / "notes.txt"));
+}
+
+TEST(CliEval, ABadBackgroundNamesTheImage) {
+  test::TempFolder tmp;
+  const fs::path labels = makeDataset(tmp / "set", 1, false);
+  test::spit(tmp / "set" / "backgrounds" / "0001.png", "not a png");
+  const auto r = test::run(
+      kCli + " eval --no-plots --labels " + quote(labels) + " --report " + quote(tmp / "r"),
+      tmp.path());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("0001.png: its background"), std::string::npos) << r.err;
+}
+
 // --split-by: any per-image field of the labels (here the annotators, an array) splits the results,
 // each split with its per-kind figures; a misspelt field or one that is no category is refused.
 TEST(CliEval, SplitByALabelField) {
