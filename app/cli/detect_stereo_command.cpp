@@ -125,17 +125,20 @@ int runDetectStereo(const DetectStereoArgs& args, std::ostream& out, std::ostrea
       ++failed;
       continue;
     }
+    const std::string error_message = result.left.error_message.empty()
+                                          ? result.right.error_message
+                                          : result.left.error_message;
     if (result.status == core::StereoStatus::Error) {
-      err << me << lp.string() << ", " << rp.string() << ": "
-          << (result.left.error_message.empty() ? result.right.error_message
-                                                : result.left.error_message)
-          << "\n";
+      err << me << lp.string() << ", " << rp.string() << ": " << error_message << "\n";
       ++failed;
     }
     if (result.status == core::StereoStatus::Triangulated) ++triangulated;
     nlohmann::ordered_json entry =
         core::stereoResultToJson(result, lp.string(), rp.string(),
                                  stereo->calibration().table_to_robot, stereo->options().targets);
+    // A pair that could not be processed says why at the pair's level too, as an unreadable one
+    // does.
+    if (result.status == core::StereoStatus::Error) entry["message"] = error_message;
     if (truth_of[i]) {
       ++evaluated;
       const std::vector<core::JointAccuracy> acc = core::compareWithTruth(result, *truth_of[i]);

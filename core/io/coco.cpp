@@ -2,17 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
+#include "detector/image_io.h"
 #include "io/json_text.h"
 
 namespace fj::core {
 namespace {
 
 using json = nlohmann::ordered_json;
+
+// An id the file can hold as a signed 64-bit integer (a larger unsigned one would wrap round).
+bool fitsId(const json& v) {
+  if (v.is_number_unsigned())
+    return v.get<unsigned long long>() <=
+           static_cast<unsigned long long>(std::numeric_limits<long long>::max());
+  return v.is_number_integer();
+}
 
 constexpr std::array<std::string_view, kHandKeypointCount> kNames = {
     "wrist",     "thumb_cmc", "thumb_mcp",  "thumb_ip",   "thumb_tip",  "index_mcp",  "index_pip",
@@ -180,15 +190,17 @@ CocoDataset CocoDataset::fromJson(const std::string& content, const std::string&
     if (!im.is_object()) invalid(subject, where, "must be an object");
     ImageLabels lab;
     if (!im.contains("id")) invalid(subject, where, "missing 'id'");
-    if (!im["id"].is_number_integer()) invalid(subject, where + ".id", "must be an integer");
+    if (!fitsId(im["id"])) invalid(subject, where + ".id", "must be an integer of 63 bits");
     lab.id = im["id"].get<long long>();
     if (!im.contains("file_name")) invalid(subject, where, "missing 'file_name'");
     lab.file_name = text(im["file_name"], subject, where + ".file_name");
     const std::string img = "image '" + lab.file_name + "'";
     for (const char* key : {"width", "height"}) {
       if (!im.contains(key)) invalid(subject, img, std::string("missing '") + key + "'");
-      if (!im[key].is_number_integer() || im[key].get<long long>() <= 0)
-        invalid(subject, img + " " + key, "must be a positive integer");
+      if (!im[key].is_number_integer() || im[key].get<long long>() <= 0 ||
+          im[key].get<long long>() > kMaxImageSide)
+        invalid(subject, img + " " + key,
+                "must be a positive integer of at most " + std::to_string(kMaxImageSide) + " px");
     }
     lab.width = im["width"].get<int>();
     lab.height = im["height"].get<int>();
@@ -261,7 +273,7 @@ CocoDataset CocoDataset::fromJson(const std::string& content, const std::string&
       const json& a = anns[i];
       const std::string where = "annotations[" + std::to_string(i) + "]";
       if (!a.is_object()) invalid(subject, where, "must be an object");
-      if (!a.contains("image_id") || !a["image_id"].is_number_integer())
+      if (!a.contains("image_id") || !fitsId(a["image_id"]))
         invalid(subject, where, "missing integer 'image_id'");
       const auto found = by_id.find(a["image_id"].get<long long>());
       if (found == by_id.end())
@@ -271,7 +283,9 @@ CocoDataset CocoDataset::fromJson(const std::string& content, const std::string&
       const std::string img = "image '" + lab.file_name + "'";
       if (lab.has_annotation)
         invalid(subject, img, "has more than one annotation; one hand per image is supported");
-      if (a.contains("category_id") && a["category_id"].is_number() &&
+      if (a.contains("category_id") && !a["category_id"].is_number())
+        invalid(subject, img, "annotation category_id must be a number");
+      if (a.contains("category_id") &&
           static_cast<long long>(a["category_id"].get<double>()) != category_id)
         invalid(subject, img,
                 "annotation category_id " + a["category_id"].dump() + " is not the hand category");

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <opencv2/core/persistence.hpp>
 #include <sstream>
 #include <vector>
@@ -138,6 +139,22 @@ StereoCalibration loadRosCameraInfoPair(const std::filesystem::path& left,
                                  right.string(), table_to_left, table_to_robot);
 }
 
+namespace {
+
+// 16 numbers row by row as a checked rigid transform under `key`.
+Eigen::Matrix4d transformFromValues(const std::vector<double>& values, const std::string& subject,
+                                    const std::string& key) {
+  if (values.size() != 16)
+    fail(subject, key,
+         "a 4x4 transform needs 16 numbers (row by row), found " + std::to_string(values.size()));
+  Eigen::Matrix4d T;
+  for (int i = 0; i < 16; ++i) T(i / 4, i % 4) = values[static_cast<std::size_t>(i)];
+  checkRigidTransform(T, subject, key);
+  return T;
+}
+
+}  // namespace
+
 Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
   const std::string text = readFile(path);
   const std::string subject = path.string();
@@ -145,6 +162,37 @@ Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
   // OpenCV storage (a calibration file, or any file with a 4x4 matrix under a known key), or JSON
   // such as detect-stereo's and the exported targets' "table_to_robot": [[...], ...].
   const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{' && nlohmann::json::accept(text)) {
+    // JSON (detect-stereo's output, exported targets): read here, as OpenCV's JSON reader refuses
+    // the null and true values those files hold elsewhere.
+    const nlohmann::json j = nlohmann::json::parse(text);
+    std::string key;
+    for (const char* k : {"table_to_robot", "transform"})
+      if (j.contains(k)) {
+        key = k;
+        break;
+      }
+    if (key.empty())
+      throw Error(ErrorCode::InvalidCalibration, subject,
+                  "has no 'table_to_robot' or 'transform' matrix");
+    const nlohmann::json& node = j[key];
+    if (!node.is_array()) fail(subject, key, "must be 4 rows of 4 numbers (or 16 numbers)");
+    std::vector<double> values;
+    for (const nlohmann::json& item : node) {
+      if (item.is_array()) {
+        if (item.size() != 4) fail(subject, key, "every row must have 4 numbers");
+        for (const nlohmann::json& v : item) {
+          if (!v.is_number()) fail(subject, key, "contains an entry that is not a number");
+          values.push_back(v.get<double>());
+        }
+      } else if (item.is_number()) {
+        values.push_back(item.get<double>());
+      } else {
+        fail(subject, key, "contains an entry that is not a number");
+      }
+    }
+    return transformFromValues(values, subject, key);
+  }
   const bool storage = text.rfind("%YAML", 0) == 0 ||
                        text.find("<opencv_storage>") != std::string::npos ||
                        text.find("!!opencv-matrix") != std::string::npos ||
@@ -188,11 +236,7 @@ Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
           fail(subject, key, "contains an entry that is not a number");
         }
       }
-      if (values.size() != 16)
-        fail(subject, key,
-             "a 4x4 transform needs 16 numbers (row by row), found " +
-                 std::to_string(values.size()));
-      for (int i = 0; i < 16; ++i) T(i / 4, i % 4) = values[static_cast<std::size_t>(i)];
+      return transformFromValues(values, subject, key);
     } else {
       cv::Mat m;
       try {
@@ -209,6 +253,12 @@ Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
     checkRigidTransform(T, subject, key);
     return T;
   }
+  for (const char ch : text)
+    if (ch == '\0' || (static_cast<unsigned char>(ch) < 0x20 && ch != '\n' && ch != '\r' &&
+                        ch != '\t'))
+      throw Error(ErrorCode::InvalidCalibration, subject,
+                  "is not a text file (a 4x4 transform is read from OpenCV YAML, JSON or 16 "
+                  "numbers in 4 rows)");
   std::vector<double> values;
   std::istringstream in(text);
   std::string line;

@@ -140,6 +140,22 @@ TEST(Coco, BadFilesNameTheProblem) {
     EXPECT_NE(messageOf(j).find("nose"), std::string::npos);
   }
   EXPECT_THROW(CocoDataset::fromJson("{\"images\": [", "trunc.json"), Error);
+  // Numbers too wide for the fields are refused, not wrapped round into other numbers.
+  {
+    json j = minimalFile();
+    j["images"][0]["width"] = 4294967297LL;
+    EXPECT_NE(messageOf(j).find("at most 16384 px"), std::string::npos) << messageOf(j);
+  }
+  {
+    json j = minimalFile();
+    j["images"][0]["id"] = 18446744073709551615ULL;
+    EXPECT_NE(messageOf(j).find("63 bits"), std::string::npos) << messageOf(j);
+  }
+  {
+    json j = minimalFile();
+    j["annotations"][0]["category_id"] = "1";
+    EXPECT_NE(messageOf(j).find("category_id must be a number"), std::string::npos);
+  }
 }
 
 TEST(Coco, LabellingFieldsRoundTrip) {

@@ -169,6 +169,15 @@ TEST(CalibrationFiles, ReadsRigidTransformsInTheirForms) {
   EXPECT_EQ(j(0, 1), 1.0);
   EXPECT_EQ(j(1, 0), -1.0);
   EXPECT_EQ(j(0, 3), -350.5);
+  // detect-stereo's own output holds null and true elsewhere (OpenCV's JSON reader refuses them).
+  writeFileAtomically(dir / "stereo.json",
+                      "{\"format\": \"fingerjoint_stereo_detections\", \"pairs\": [{\"hand\": "
+                      "null, \"rectified\": true}], \"table_to_robot\": [[0, 1, 0, -350.5], [-1, "
+                      "0, 0, 120], [0, 0, 1, 40], [0, 0, 0, 1]]}\n");
+  EXPECT_EQ(loadRigidTransform(dir / "stereo.json"), j);
+  writeFileAtomically(dir / "photo.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
+  EXPECT_NE(errorOf([&] { loadRigidTransform(dir / "photo.png"); }).find("not a text file"),
+            std::string::npos);
   writeFileAtomically(dir / "flat.yaml",
                       "%YAML:1.0\n---\ntransform: [1, 0, 0, 5, 0, 1, 0, 6, 0, "
                       "0, 1, 7, 0, 0, 0, 1]\n");
