@@ -17,16 +17,38 @@ using json = nlohmann::ordered_json;
   throw Error(ErrorCode::InvalidLabels, subject, what);
 }
 
+// One CSV line's fields, trimmed of spaces (and a '\r' left by Windows line ends). A field may be
+// quoted ("Smith, J."; "" inside stands for one quote), as spreadsheet programs write it.
 std::vector<std::string> splitCsvLine(const std::string& line) {
   std::vector<std::string> out;
   std::string field;
-  std::istringstream ss(line);
-  while (std::getline(ss, field, ',')) {
-    while (!field.empty() && (field.back() == '\r' || field.back() == ' ')) field.pop_back();
-    while (!field.empty() && field.front() == ' ') field.erase(field.begin());
-    out.push_back(field);
+  auto finish = [&] {
+    std::size_t b = 0, e = field.size();
+    while (b < e && (field[b] == ' ' || field[b] == '\r')) ++b;
+    while (e > b && (field[e - 1] == ' ' || field[e - 1] == '\r')) --e;
+    out.push_back(field.substr(b, e - b));
+    field.clear();
+  };
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c != '"')
+        field += c;
+      else if (i + 1 < line.size() && line[i + 1] == '"')
+        field += line[++i];
+      else
+        quoted = false;
+    } else if (c == '"' && field.find_first_not_of(' ') == std::string::npos) {
+      quoted = true;
+      field.clear();
+    } else if (c == ',') {
+      finish();
+    } else {
+      field += c;
+    }
   }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
+  finish();
   return out;
 }
 
@@ -75,6 +97,8 @@ SubjectTable SubjectTable::fromCsv(const std::string& text, const std::string& s
   std::string line;
   if (!std::getline(in, line))
     invalid(subject, "empty file (expected a header with id and imageName)");
+  // The byte-order mark spreadsheet programs put before a UTF-8 file's first line.
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
   const std::vector<std::string> header = splitCsvLine(line);
   auto column = [&](const std::string& name) -> int {
     for (std::size_t i = 0; i < header.size(); ++i)

@@ -35,6 +35,22 @@ std::string fmt(double v, int digits = 2) {
   return buf;
 }
 
+// Text from the labels inside a Markdown table cell: a '|' would end the cell, a line break the
+// row.
+std::string cell(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
+  }
+  return out;
+}
+
 // For Markdown: "-" instead of an empty cell.
 std::string md(double v, int digits = 2) {
   const std::string s = fmt(v, digits);
@@ -540,7 +556,7 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
     for (std::size_t i = 0; i < split_kinds.size(); ++i) o << "---|---|";
     o << "\n";
     for (const auto& g : s.splits) {
-      o << "| " << g.key << " = " << g.value << " | " << g.images << " | " << g.accepted << " | "
+      o << "| " << cell(g.key + " = " + g.value) << " | " << g.images << " | " << g.accepted << " | "
         << g.points.detected << " of " << g.points.labelled << " | " << pct(g.points.d.within_0_5fw)
         << " | " << md(g.points.d.median_abs_fw, 3) << " |";
       for (const auto& k : split_kinds) {

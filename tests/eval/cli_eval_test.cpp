@@ -185,7 +185,7 @@ TEST(CliEval, SplitByALabelField) {
   json l = readJson(labels);
   l["images"][0]["annotators"] = json::array({"A", "B"});
   l["images"][1]["annotators"] = json::array({"A", "B"});
-  l["images"][2]["annotators"] = json::array({"C"});
+  l["images"][2]["annotators"] = json::array({"C|D\nE"});  // a cell's and a row's end in a value
   l["images"][2]["pass"] = 2;
   l["annotations"][0]["reviewed"] = true;  // a boolean of an annotation is no image flag
   test::spit(labels, l.dump());
@@ -201,7 +201,7 @@ TEST(CliEval, SplitByALabelField) {
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[0]["value"], "A+B");
   EXPECT_EQ(a[0]["images"], 2);
-  EXPECT_EQ(a[1]["value"], "C");
+  EXPECT_EQ(a[1]["value"], "C|D\nE");
   EXPECT_EQ(a[1]["images"], 1);
   // Every joint and gap of the drawn hands is labelled: the kinds are there, with their counts.
   for (const char* kind : {"mcp", "pip", "tip", "gap"})
@@ -218,6 +218,7 @@ TEST(CliEval, SplitByALabelField) {
   EXPECT_FALSE(j["splits"].contains("field:hand"));
   const std::string md = test::slurp(tmp / "r" / "report.md");
   EXPECT_NE(md.find("| field:annotators = A+B | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| field:annotators = C\\|D E | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("gap <= 0.5 FW"), std::string::npos);
 
   auto refused = test::run(base + quote(tmp / "r2") + " --split-by anotators", tmp.path());

@@ -51,6 +51,17 @@ TEST(SubjectTable, ReadsSubjectAndHandSide) {
   EXPECT_FALSE(t.find("Hand_3.png"));
 }
 
+TEST(SubjectTable, ReadsWhatSpreadsheetProgramsWrite) {
+  // A byte-order mark before the header, quoted fields with commas and doubled quotes.
+  const SubjectTable t = SubjectTable::fromCsv(
+      "\xEF\xBB\xBF\"id\",\"notes\",aspectOfHand,imageName\r\n"
+      "\"0000007\",\"nail polish, \"\"red\"\"\",dorsal left,\"Hand 1.png\"\r\n",
+      "HandInfo.csv");
+  ASSERT_TRUE(t.find("Hand 1.png"));
+  EXPECT_EQ(t.find("Hand 1.png")->subject_id, "0000007");
+  EXPECT_EQ(*t.find("Hand 1.png")->hand, "left");
+}
+
 TEST(SubjectTable, MissingColumnsAndShortLinesAreErrors) {
   auto error = [](const std::string& text) -> std::string {
     try {
