@@ -103,4 +103,27 @@ std::string readFile(const std::filesystem::path& path) {
   return ss.str();
 }
 
+void checkNestingDepth(std::string_view text, ErrorCode code, const std::string& subject,
+                       int max_depth) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth)
+        throw Error(code, subject,
+                    "nests deeper than " + std::to_string(max_depth) + " levels of brackets");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 }  // namespace fj::core

@@ -3,7 +3,10 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
+
+#include "detector/errors.h"
 
 namespace fj::core {
 
@@ -16,5 +19,11 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
 // Reads a whole regular file of at most 1 GiB (a pipe or a device is refused: it could block or
 // never end). Throws Error(FileNotFound / FileUnreadable) naming the path.
 std::string readFile(const std::filesystem::path& path);
+
+// Refuses text whose brackets ([ and {) nest deeper than `max_depth` outside double-quoted strings,
+// with Error(code) naming `subject`: the YAML and JSON readers recurse once per level and a crafted
+// file of a few hundred kilobytes would overflow the stack.
+void checkNestingDepth(std::string_view text, ErrorCode code, const std::string& subject,
+                       int max_depth = 100);
 
 }  // namespace fj::core

@@ -261,6 +261,7 @@ DetectorOptions DetectorOptions::fromYaml(const std::string& text, const std::st
     if (yaml.rfind("%YAML", 0) == 0) yaml = yaml.substr(std::min(yaml.size(), yaml.find('\n') + 1));
     yaml = "%YAML:1.0\n" + yaml;
   }
+  checkNestingDepth(yaml, ErrorCode::InvalidOptions, subject);
   cv::FileStorage fs;
   try {
     fs.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);

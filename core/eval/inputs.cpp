@@ -55,6 +55,7 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
 }  // namespace
 
 FingertipBoxes FingertipBoxes::fromJson(const std::string& text, const std::string& subject) {
+  checkNestingDepth(text, ErrorCode::InvalidLabels, subject);
   json root;
   try {
     root = json::parse(text);

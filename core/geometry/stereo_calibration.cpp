@@ -263,6 +263,7 @@ std::string StereoCalibration::toYaml() const {
 StereoCalibration StereoCalibration::fromYaml(const std::string& text, const std::string& subject) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error(ErrorCode::InvalidCalibration, subject, "file is empty");
+  checkNestingDepth(text, ErrorCode::InvalidCalibration, subject);
   cv::FileStorage fs;
   try {
     fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);

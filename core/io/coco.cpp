@@ -129,6 +129,7 @@ int ImageLabels::absentCount() const {
 }
 
 CocoDataset CocoDataset::fromJson(const std::string& content, const std::string& subject) {
+  checkNestingDepth(content, ErrorCode::InvalidLabels, subject);
   json root;
   try {
     root = json::parse(content);

@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
+#include "detector/image_io.h"
 
 namespace fj::core {
 namespace {
@@ -66,13 +68,24 @@ json summaryJson(const JointSummary& s) {
 std::optional<cv::Point2d> pointOrNull(const json& v, const std::string& subject,
                                        const std::string& where) {
   if (v.is_null()) return std::nullopt;
-  if (!v.is_array() || v.size() < 2 || !v[0].is_number() || !v[1].is_number())
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
     throw Error(ErrorCode::InvalidLabels, subject, where + ": must be [x, y] or null");
-  return cv::Point2d(v[0].get<double>(), v[1].get<double>());
+  const cv::Point2d p(v[0].get<double>(), v[1].get<double>());
+  // Image pixels: no image the detector reads is larger than kMaxImageSide.
+  const double limit = 2.0 * kMaxImageSide;
+  if (!(std::abs(p.x) <= limit && std::abs(p.y) <= limit))
+    throw Error(ErrorCode::InvalidLabels, subject,
+                where + ": [x, y] must be pixel coordinates within +-" +
+                    std::to_string(static_cast<int>(limit)));
+  return p;
 }
 
 CocoDataset fromDetectionDocument(const json& root, const std::string& subject) {
+  if (!root["version"].is_number_integer() || root["version"].get<long long>() != 1)
+    throw Error(ErrorCode::InvalidLabels, subject,
+                "detect JSON version " + root["version"].dump() + " is not supported (1 is)");
   CocoDataset ds;
+  std::set<std::string> names;
   long long id = 1;
   for (std::size_t i = 0; i < root["images"].size(); ++i) {
     const json& e = root["images"][i];
@@ -82,6 +95,9 @@ CocoDataset fromDetectionDocument(const json& root, const std::string& subject) 
     ImageLabels lab;
     lab.id = id++;
     lab.file_name = std::filesystem::path(e["file"].get<std::string>()).filename().string();
+    if (!names.insert(lab.file_name).second)
+      throw Error(ErrorCode::InvalidLabels, subject,
+                  where + ": image '" + lab.file_name + "' is listed twice");
     lab.width = e.contains("width") && e["width"].is_number_integer() ? e["width"].get<int>() : 0;
     lab.height =
         e.contains("height") && e["height"].is_number_integer() ? e["height"].get<int>() : 0;
@@ -89,11 +105,16 @@ CocoDataset fromDetectionDocument(const json& root, const std::string& subject) 
         e["finger_width_px"].get<double>() > 0)
       lab.finger_width_px = e["finger_width_px"].get<double>();
     if (e.contains("hand") && e["hand"].is_string()) lab.hand = e["hand"].get<std::string>();
-    if (e.contains("fingers") && e["fingers"].is_object()) {
+    if (e.contains("fingers") && !e["fingers"].is_object())
+      throw Error(ErrorCode::InvalidLabels, subject, where + ": 'fingers' must be an object");
+    if (e.contains("fingers")) {
       for (Finger f : kAllFingers) {
         const std::string fname(toString(f));
         if (!e["fingers"].contains(fname)) continue;
         const json& fj = e["fingers"][fname];
+        if (!fj.is_object())
+          throw Error(ErrorCode::InvalidLabels, subject,
+                      where + ": fingers." + fname + " must be an object");
         for (auto [kind, key] :
              {std::pair{JointKind::Tip, "tip"}, std::pair{JointKind::Dip, "dip"},
               std::pair{JointKind::Pip, "pip"}, std::pair{JointKind::Mcp, "mcp"}}) {
@@ -224,6 +245,7 @@ bool isDetectionDocument(const json& root) {
 
 CocoDataset loadLabelsOrDetections(const std::string& path) {
   const std::string content = readFile(path);
+  checkNestingDepth(content, ErrorCode::InvalidLabels, path);
   json root;
   try {
     root = json::parse(content);

@@ -158,6 +158,7 @@ Eigen::Matrix4d transformFromValues(const std::vector<double>& values, const std
 Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
   const std::string text = readFile(path);
   const std::string subject = path.string();
+  checkNestingDepth(text, ErrorCode::InvalidCalibration, subject);
   Eigen::Matrix4d T;
   // OpenCV storage (a calibration file, or any file with a 4x4 matrix under a known key), or JSON
   // such as detect-stereo's and the exported targets' "table_to_robot": [[...], ...].

@@ -29,6 +29,7 @@ StereoTruth loadStereoTruth(const std::filesystem::path& path) {
   auto fail = [&](const std::string& where, const std::string& why) -> void {
     throw Error(ErrorCode::InvalidLabels, subject, where + ": " + why);
   };
+  checkNestingDepth(text, ErrorCode::InvalidLabels, subject);
   json doc;
   try {
     doc = json::parse(text);

@@ -84,5 +84,22 @@ TEST_F(AtomicFile, ReadsOnlyRegularFiles) {
   EXPECT_EQ(readFile(dir_ / "a.txt"), "abc");
 }
 
+TEST(NestingDepth, DeepBracketsAreRefusedBeforeParsing) {
+  const std::string deep = std::string(200, '[') + std::string(200, ']');
+  try {
+    checkNestingDepth(deep, ErrorCode::InvalidLabels, "deep.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidLabels);
+    EXPECT_NE(std::string(e.what()).find("deep.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("deeper than 100"), std::string::npos);
+  }
+  EXPECT_NO_THROW(checkNestingDepth(std::string(50, '{') + std::string(50, '}'),
+                                    ErrorCode::InvalidLabels, "ok.json"));
+  // Brackets inside strings (file names, notes) do not count.
+  EXPECT_NO_THROW(checkNestingDepth("{\"note\": \"" + std::string(300, '[') + "\\\"\"}",
+                                    ErrorCode::InvalidLabels, "notes.json"));
+}
+
 }  // namespace
 }  // namespace fj::core

@@ -141,6 +141,28 @@ TEST(LabelCompare, ReadsDetectJson) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("index.tip"), std::string::npos) << e.what();
   }
+  // What is not a detect document of version 1 is refused with what is wrong.
+  auto errorOf = [&](const std::string& text) -> std::string {
+    writeFileAtomically(file, text);
+    try {
+      loadLabelsOrDetections(file.string());
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(errorOf(R"({"version": 2, "images": [{"file": "a"}]})").find("version 2"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"version": 1, "images": [{"file": "a", "fingers": "x"}]})")
+                .find("'fingers' must be an object"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"version": 1, "images": [{"file": "a", "fingers": {"index":
+                {"tip": [1e308, 2]}}}]})")
+                .find("pixel coordinates"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"version": 1, "images": [{"file": "x/a.png"}, {"file": "y/a.png"}]})")
+                .find("listed twice"),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
