@@ -126,6 +126,20 @@ int main(int argc, char** argv) {
       ->required();
   cl->add_option("--json", compare_json, "Also write the comparison as JSON");
 
+  // A first word that names no command would otherwise get "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      found = found || sub->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!found) {
+      std::cerr << "fingerjoint-cli: unknown command '" << argv[1] << "' (commands: " << known
+                << "; --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& err) {

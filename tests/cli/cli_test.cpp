@@ -201,7 +201,10 @@ TEST(CliDetect, GreyAlphaAnd16BitImagesAreConverted) {
 
 TEST(CliDetect, UsageErrorsExitNonZero) {
   EXPECT_NE(run(kCli + " detect").exit_code, 0);
-  EXPECT_NE(run(kCli + " frobnicate").exit_code, 0);
+  const auto unknown = run(kCli + " frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("unknown command 'frobnicate'"), std::string::npos)
+      << unknown.output;
   const auto v = run(kCli + " --version");
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_NE(v.output.find("fingerjoint-cli"), std::string::npos);
