@@ -82,7 +82,8 @@ void writeFileAtomically(const std::filesystem::path& requested, std::string_vie
 std::string readFile(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw Error(ErrorCode::FileNotFound, path.string(), "no such file");
+    throw Error(ErrorCode::FileNotFound, path.string(),
+                ec ? ec.message() : std::string("no such file"));  // e.g. "File name too long"
   if (std::filesystem::is_directory(path, ec))
     throw Error(ErrorCode::FileUnreadable, path.string(), "is a folder, not a file");
   // A pipe would block the program until something writes to it, a device such as /dev/zero
@@ -124,6 +125,26 @@ void checkNestingDepth(std::string_view text, ErrorCode code, const std::string&
       --depth;
     }
   }
+}
+
+std::string preparedYaml(std::string text, ErrorCode code, const std::string& subject) {
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  int line = 1;
+  bool indent = true;
+  for (const char c : text) {
+    if (c == '\n') {
+      ++line;
+      indent = true;
+    } else if (indent && c == '\t') {
+      throw Error(code, subject,
+                  "line " + std::to_string(line) +
+                      ": a tab in the indentation (YAML indents with spaces)");
+    } else if (c != ' ') {
+      indent = false;
+    }
+  }
+  checkNestingDepth(text, code, subject);
+  return text;
 }
 
 }  // namespace fj::core

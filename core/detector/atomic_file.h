@@ -26,4 +26,9 @@ std::string readFile(const std::filesystem::path& path);
 void checkNestingDepth(std::string_view text, ErrorCode code, const std::string& subject,
                        int max_depth = 100);
 
+// YAML text ready for OpenCV's reader: a UTF-8 byte-order mark removed, a tab in a line's
+// indentation refused with its line number (YAML indents with spaces; OpenCV's own message does
+// not say where), brackets checked as checkNestingDepth does.
+std::string preparedYaml(std::string text, ErrorCode code, const std::string& subject);
+
 }  // namespace fj::core

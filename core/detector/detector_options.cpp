@@ -256,12 +256,11 @@ std::string DetectorOptions::toYaml() const {
 DetectorOptions DetectorOptions::fromYaml(const std::string& text, const std::string& subject) {
   DetectorOptions o;
   // OpenCV reads YAML only behind its own "%YAML:1.0" line; hand-written files rarely have it.
-  std::string yaml = text;
+  std::string yaml = preparedYaml(text, ErrorCode::InvalidOptions, subject);
   if (yaml.rfind("%YAML:", 0) != 0) {
     if (yaml.rfind("%YAML", 0) == 0) yaml = yaml.substr(std::min(yaml.size(), yaml.find('\n') + 1));
     yaml = "%YAML:1.0\n" + yaml;
   }
-  checkNestingDepth(yaml, ErrorCode::InvalidOptions, subject);
   cv::FileStorage fs;
   try {
     fs.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);

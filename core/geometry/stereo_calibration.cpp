@@ -260,10 +260,10 @@ std::string StereoCalibration::toYaml() const {
   return fs.releaseAndGetString();
 }
 
-StereoCalibration StereoCalibration::fromYaml(const std::string& text, const std::string& subject) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+StereoCalibration StereoCalibration::fromYaml(const std::string& raw, const std::string& subject) {
+  if (raw.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error(ErrorCode::InvalidCalibration, subject, "file is empty");
-  checkNestingDepth(text, ErrorCode::InvalidCalibration, subject);
+  const std::string text = preparedYaml(raw, ErrorCode::InvalidCalibration, subject);
   cv::FileStorage fs;
   try {
     fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);

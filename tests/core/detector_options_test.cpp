@@ -70,6 +70,15 @@ TEST(DetectorOptions, ValuesAreCheckedAsWritten) {
             std::string::npos);
   EXPECT_NE(yamlError("  segmentation:\n    refine_boundary: 5\n").find("0 (off) or 1 (on)"),
             std::string::npos);
+  // A tab in the indentation is named with its line (the file's header takes lines 1 to 3).
+  EXPECT_NE(yamlError("  segmentation:\n\tratio_threshold: 1.3\n").find("line 5: a tab"),
+            std::string::npos);
+  // A byte-order mark (as some editors save) is no error.
+  EXPECT_EQ(DetectorOptions::fromYaml("\xEF\xBB\xBF%YAML:1.0\n---\nfingerjoint_detector_options:\n"
+                                      "  segmentation:\n    ratio_threshold: 1.3\n",
+                                      "bom.yaml")
+                .segmentation.ratio_threshold,
+            1.3);
   // Given twice: the second would silently win.
   EXPECT_NE(yamlError("  segmentation:\n    ratio_threshold: 1.3\n    ratio_threshold: 1.4\n")
                 .find("given twice"),
