@@ -190,7 +190,7 @@ class RobotFrameDialogTest : public QObject {
       QCOMPARE(d.message(), error);
       QCOMPARE(*d.transform(), before);
     };
-    refused("garbage.txt", "\x89PNG\r\n\x1a\n binary", "not a finite number");
+    refused("garbage.txt", "\x89PNG\r\n\x1a\n binary", "not a text file");
     refused("short.txt", "1 0 0 0\n0 1 0 0\n0 0 1 0\n", "16 numbers");
     refused("broken.json", "{\"table_to_robot\": [[1, 0, 0, 0], [0, 1", "JSON");
     refused("scaled.txt", "2 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n", "orthonormal");
