@@ -83,7 +83,7 @@ int runCalibrate(const CalibrateArgs& args, std::ostream& out, std::ostream& err
       if (dir.empty()) return;
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
-      if (!std::filesystem::is_directory(dir))
+      if (!std::filesystem::is_directory(dir, ec))
         throw core::Error(core::ErrorCode::WriteFailed, dir.string(),
                           "cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
     };

@@ -1,5 +1,5 @@
 #include <filesystem>
-#include <map>
+#include <set>
 #include <ostream>
 
 #include "commands.h"
@@ -42,7 +42,7 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
   int failed = 0;
   TerminalProgress progress(err);
   int done = 0;
-  std::map<std::string, int> overlay_names;
+  std::set<std::string> overlay_names;
   for (const std::string& file : args.images) {
     progress.update(++done, static_cast<int>(args.images.size()), file);
     cv::Mat image;
@@ -65,11 +65,12 @@ int runDetect(const DetectArgs& args, std::ostream& err) {
     }
     images.push_back(core::resultToJson(result, file));
     if (args.overlay_dir) {
-      // Inputs from different folders may share a name: the second gets "_2", and so on, so that
-      // no overlay of this run replaces another.
+      // Inputs may share a name (from different folders, or x.png and x.jpg): the second gets
+      // "_2", and so on, skipping names already taken, so that no overlay of this run replaces
+      // another.
       const std::string stem = fs::path(file).stem().string();
-      const int seen = ++overlay_names[stem];
-      const std::string name = seen == 1 ? stem : stem + "_" + std::to_string(seen);
+      std::string name = stem;
+      for (int n = 2; !overlay_names.insert(name).second; ++n) name = stem + "_" + std::to_string(n);
       const fs::path out = *args.overlay_dir / (name + "_overlay.png");
       try {
         core::saveImage(out, core::drawOverlay(image, result));

@@ -58,6 +58,7 @@ int runEval(const EvalArgs& args, std::ostream& out, std::ostream& err) {
 
   core::ReportFiles files;
   try {
+    core::removeEarlierRunOutputs(args.report_dir);
     files.overlays = core::writeWorstOverlays(run, args.report_dir, &files.notes);
   } catch (const core::Error& e) {
     err << prefix << e.what() << "\n";

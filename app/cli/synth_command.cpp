@@ -129,10 +129,16 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
     if (args.out.empty()) throw BadArgument{"--out must name a folder"};
     // A set written over another would replace its labels and leave its other frames behind.
     std::error_code ec;
-    if (!args.overwrite && fs::is_directory(args.out, ec) && !fs::is_empty(args.out, ec))
-      throw BadArgument{"--out " + args.out.string() +
-                        " is not empty: name a new folder, or add --overwrite to write into it "
-                        "(files of the same names are replaced, others stay)"};
+    if (!args.overwrite && fs::is_directory(args.out, ec)) {
+      const bool empty = fs::is_empty(args.out, ec);
+      if (ec)
+        throw BadArgument{"--out " + args.out.string() + ": cannot read the folder: " +
+                          ec.message()};
+      if (!empty)
+        throw BadArgument{"--out " + args.out.string() +
+                          " is not empty: name a new folder, or add --overwrite to write into "
+                          "it (files of the same names are replaced, others stay)"};
+    }
     options.check();
   } catch (const BadArgument& e) {
     err << "fingerjoint-cli synth: " << e.message << "\n";

@@ -1,11 +1,13 @@
 #include "detector/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -16,34 +18,31 @@ namespace fj::core {
 
 namespace {
 
-// Where the content really goes: a symbolic link is followed (the link stays and the file it
-// names is replaced), and anything that is not a regular file (a folder, a device such as
-// /dev/full, a pipe) is refused rather than replaced by a file.
-std::filesystem::path writeTarget(const std::filesystem::path& requested) {
+// Refuses a target that is not a regular file (a folder, a device such as /dev/full, a pipe),
+// also when a symbolic link leads to it, rather than replace it by a file. A link to a regular file
+// is replaced by the new file itself, as every write-then-rename does: the file it named is left as
+// it was (following it would let a link planted in a shared folder redirect the write). Returns
+// the mode of the file replaced, if any, for the new one to keep.
+std::optional<std::filesystem::perms> checkWriteTarget(const std::filesystem::path& requested) {
   namespace fs = std::filesystem;
   if (requested.empty()) throw Error(ErrorCode::WriteFailed, "output", "no file name given");
-  fs::path path = requested;
   std::error_code ec;
-  for (int depth = 0; fs::is_symlink(fs::symlink_status(path, ec)); ++depth) {
-    if (depth == 16)
-      throw Error(ErrorCode::WriteFailed, requested.string(), "too many symbolic links");
-    const fs::path target = fs::read_symlink(path, ec);
-    if (ec) break;
-    path = target.is_absolute() ? target : path.parent_path() / target;
-  }
-  const fs::file_status st = fs::status(path, ec);
+  const fs::file_status st = fs::status(requested, ec);  // through links
   if (fs::exists(st) && !fs::is_regular_file(st))
     throw Error(ErrorCode::WriteFailed, requested.string(),
                 fs::is_directory(st) ? "is a folder, not a file"
                                      : "is not a regular file (a device or a pipe): not replaced");
-  return path;
+  const fs::file_status own = fs::symlink_status(requested, ec);
+  if (fs::is_regular_file(own)) return own.permissions();
+  return std::nullopt;
 }
 
 }  // namespace
 
 void writeFileAtomically(const std::filesystem::path& requested, std::string_view content) {
   namespace fs = std::filesystem;
-  const fs::path path = writeTarget(requested);
+  const std::optional<fs::perms> old_mode = checkWriteTarget(requested);
+  const fs::path& path = requested;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
   std::string name = ".";
@@ -71,6 +70,11 @@ void writeFileAtomically(const std::filesystem::path& requested, std::string_vie
     p += n;
     left -= static_cast<std::size_t>(n);
   }
+  // The file replaced keeps its permissions (a private 0600 file stays private).
+  if (old_mode && ::fchmod(fd, static_cast<mode_t>(*old_mode & fs::perms::mask)) != 0) {
+    ::close(fd);
+    fail("cannot keep the file's permissions");
+  }
   if (::fsync(fd) != 0) {
     ::close(fd);
     fail("fsync failed");
@@ -82,7 +86,7 @@ void writeFileAtomically(const std::filesystem::path& requested, std::string_vie
 std::string readFile(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw Error(ErrorCode::FileNotFound, path.string(),
+    throw Error(ec ? ErrorCode::FileUnreadable : ErrorCode::FileNotFound, path.string(),
                 ec ? ec.message() : std::string("no such file"));  // e.g. "File name too long"
   if (std::filesystem::is_directory(path, ec))
     throw Error(ErrorCode::FileUnreadable, path.string(), "is a folder, not a file");

@@ -11,9 +11,10 @@
 namespace fj::core {
 
 // Writes `content` to a temporary file beside `path`, flushes it to disk and renames it over
-// `path`. A symbolic link is followed (the file it names is replaced, the link stays); a path that
-// names a folder, a device or a pipe is refused. Throws Error(WriteFailed) naming the path when any
-// step fails; the old file is then untouched.
+// `path`, keeping the replaced file's permissions. A path that names (or links to) a folder, a
+// device or a pipe is refused; a symbolic link to a file is replaced by the new file, the file it
+// named left as it was. Throws Error(WriteFailed) naming the path when any step fails; the old file
+// is then untouched.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 // Reads a whole regular file of at most 1 GiB (a pipe or a device is refused: it could block or

@@ -307,6 +307,7 @@ DetectorOptions DetectorOptions::fromYaml(const std::string& text, const std::st
       const double v = static_cast<double>(value);
       const auto written = [&] {
         std::ostringstream os;
+        os.precision(15);
         os << v;
         return os.str();
       };

@@ -1,6 +1,7 @@
 #include "eval/report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
@@ -672,28 +673,45 @@ void prepareReportFolder(const fs::path& dir) {
   const fs::path probe = dir / ".fingerjoint-write-test";
   writeFileAtomically(probe, "");
   fs::remove(probe, ec);
-  // The plots and overlays an earlier run recorded in its report.json go, so that the folder never
-  // mixes two runs (this one may draw fewer of them). Nothing else in the folder is touched.
+}
+
+void removeEarlierRunOutputs(const fs::path& dir) {
+  // Only what an earlier `fingerjoint-cli eval` recorded in its report.json, and of that only its
+  // plots (PNG files in the folder itself) and worst-case overlays (worst/NN_*.png), regular files
+  // in real folders (not reached through a symbolic link). Nothing else is touched.
+  std::error_code ec;
   const fs::path old_report = dir / "report.json";
-  if (!fs::is_regular_file(old_report, ec)) return;
+  if (!fs::is_regular_file(fs::symlink_status(old_report, ec))) return;
+  json old;
   try {
-    const json old = json::parse(readFile(old_report));
-    std::vector<std::string> written;
-    if (old.contains("plots") && old["plots"].is_array())
-      for (const json& p : old["plots"])
-        if (p.is_string()) written.push_back(p.get<std::string>());
-    if (old.contains("worst") && old["worst"].is_array())
-      for (const json& w : old["worst"])
-        if (w.is_object() && w.contains("overlay") && w["overlay"].is_string())
-          written.push_back(w["overlay"].get<std::string>());
-    for (const std::string& rel : written) {
-      const fs::path p = fs::path(rel).lexically_normal();
-      if (rel.empty() || p.is_absolute() || p.begin()->string() == "..") continue;
-      fs::remove(dir / p, ec);
-    }
+    old = json::parse(readFile(old_report));
   } catch (const std::exception&) {
-    // Not a report this program wrote: leave the folder as it is.
+    return;
   }
+  if (!old.is_object() || !old.contains("generator") || old["generator"] != "fingerjoint-cli eval")
+    return;
+  auto isPng = [](const std::string& name) {
+    return name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0 &&
+           name.find('/') == std::string::npos && name.find('\\') == std::string::npos &&
+           name[0] != '.';
+  };
+  std::vector<fs::path> remove;
+  if (old.contains("plots") && old["plots"].is_array())
+    for (const json& p : old["plots"])
+      if (p.is_string() && isPng(p.get<std::string>())) remove.push_back(dir / p.get<std::string>());
+  const bool worst_dir = fs::is_directory(fs::symlink_status(dir / "worst", ec));
+  if (worst_dir && old.contains("worst") && old["worst"].is_array())
+    for (const json& w : old["worst"]) {
+      if (!w.is_object() || !w.contains("overlay") || !w["overlay"].is_string()) continue;
+      const std::string rel = w["overlay"].get<std::string>();
+      if (rel.rfind("worst/", 0) != 0) continue;
+      const std::string name = rel.substr(6);
+      if (isPng(name) && name.size() > 3 && std::isdigit(static_cast<unsigned char>(name[0])) &&
+          std::isdigit(static_cast<unsigned char>(name[1])) && name[2] == '_')
+        remove.push_back(dir / "worst" / name);
+    }
+  for (const fs::path& p : remove)
+    if (fs::is_regular_file(fs::symlink_status(p, ec))) fs::remove(p, ec);
 }
 
 void writeReport(const EvalRun& run, const ReportFiles& files, const fs::path& dir) {

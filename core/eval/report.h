@@ -48,6 +48,11 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files);
 // naming the folder. Call before a long run.
 void prepareReportFolder(const std::filesystem::path& dir);
 
+// Removes the plots and worst-case overlays an earlier `eval` run recorded in dir/report.json (and
+// nothing else), so that a new run's folder never mixes two runs. Call it once the new evaluation
+// has succeeded: a failed run leaves the earlier report whole.
+void removeEarlierRunOutputs(const std::filesystem::path& dir);
+
 // Writes report.json, per_joint.csv, report.md and, for sequences, jitter.csv. Throws
 // Error(WriteFailed) naming the file.
 void writeReport(const EvalRun& run, const ReportFiles& files, const std::filesystem::path& dir);

@@ -230,6 +230,7 @@ EvalRun runEvaluation(const EvalConfig& config, const EvalProgress& progress) {
           try {
             detector.setBackground(loadImage(bg.path));
           } catch (const Error& e) {
+            detector.setBackground(cv::Mat());  // not the previous image's table either
             // Name the image as well: a bad background shows up once per image that uses it.
             throw Error(e.code(), path.string(), std::string("its background ") + e.what());
           }

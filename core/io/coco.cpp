@@ -284,10 +284,9 @@ CocoDataset CocoDataset::fromJson(const std::string& content, const std::string&
       const std::string img = "image '" + lab.file_name + "'";
       if (lab.has_annotation)
         invalid(subject, img, "has more than one annotation; one hand per image is supported");
-      if (a.contains("category_id") && !a["category_id"].is_number())
-        invalid(subject, img, "annotation category_id must be a number");
-      if (a.contains("category_id") &&
-          static_cast<long long>(a["category_id"].get<double>()) != category_id)
+      if (a.contains("category_id") && !fitsId(a["category_id"]))
+        invalid(subject, img, "annotation category_id must be an integer");
+      if (a.contains("category_id") && a["category_id"].get<long long>() != category_id)
         invalid(subject, img,
                 "annotation category_id " + a["category_id"].dump() + " is not the hand category");
       if (!a.contains("keypoints") || !a["keypoints"].is_array())

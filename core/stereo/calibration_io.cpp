@@ -169,7 +169,7 @@ Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
     const nlohmann::json j = nlohmann::json::parse(text);
     std::string key;
     for (const char* k : {"table_to_robot", "transform"})
-      if (j.contains(k)) {
+      if (j.contains(k) && !j[k].is_null()) {
         key = k;
         break;
       }
@@ -177,22 +177,24 @@ Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
       throw Error(ErrorCode::InvalidCalibration, subject,
                   "has no 'table_to_robot' or 'transform' matrix");
     const nlohmann::json& node = j[key];
-    if (!node.is_array()) fail(subject, key, "must be 4 rows of 4 numbers (or 16 numbers)");
-    std::vector<double> values;
-    for (const nlohmann::json& item : node) {
-      if (item.is_array()) {
-        if (item.size() != 4) fail(subject, key, "every row must have 4 numbers");
-        for (const nlohmann::json& v : item) {
-          if (!v.is_number()) fail(subject, key, "contains an entry that is not a number");
-          values.push_back(v.get<double>());
+    if (node.is_array()) {
+      std::vector<double> values;
+      for (const nlohmann::json& item : node) {
+        if (item.is_array()) {
+          if (item.size() != 4) fail(subject, key, "every row must have 4 numbers");
+          for (const nlohmann::json& v : item) {
+            if (!v.is_number()) fail(subject, key, "contains an entry that is not a number");
+            values.push_back(v.get<double>());
+          }
+        } else if (item.is_number()) {
+          values.push_back(item.get<double>());
+        } else {
+          fail(subject, key, "contains an entry that is not a number");
         }
-      } else if (item.is_number()) {
-        values.push_back(item.get<double>());
-      } else {
-        fail(subject, key, "contains an entry that is not a number");
       }
+      return transformFromValues(values, subject, key);
     }
-    return transformFromValues(values, subject, key);
+    // Otherwise (OpenCV's own JSON matrix, {"type_id": "opencv-matrix", ...}) OpenCV reads it.
   }
   const bool storage = text.rfind("%YAML", 0) == 0 ||
                        text.find("<opencv_storage>") != std::string::npos ||

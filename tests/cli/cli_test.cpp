@@ -268,6 +268,14 @@ TEST(CliDetect, OverlaysOfSameNamedInputsDoNotReplaceEachOther) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(cv::imread((dir / "ov" / "x_overlay.png").string()).cols, 320);
   EXPECT_EQ(cv::imread((dir / "ov" / "x_2_overlay.png").string()).cols, 400);
+  // An input that is itself called x_2 does not take the second x's overlay.
+  drawHandPair(dir / "x_2.png", dir / "bg.png", {480, 360});
+  const auto r2 = run(kCli + " detect --json " + quote(dir / "out2.json") + " --overlay " +
+                      quote(dir / "ov2") + " " + quote(dir / "a" / "x.png") + " " +
+                      quote(dir / "b" / "x.png") + " " + quote(dir / "x_2.png"));
+  EXPECT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_EQ(cv::imread((dir / "ov2" / "x_2_overlay.png").string()).cols, 400);
+  EXPECT_EQ(cv::imread((dir / "ov2" / "x_2_2_overlay.png").string()).cols, 480);
 }
 
 }  // namespace

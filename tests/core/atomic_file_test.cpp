@@ -52,12 +52,23 @@ TEST_F(AtomicFile, ReplacesTheFileAndLeavesNoTemporaryBehind) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
-TEST_F(AtomicFile, FollowsASymbolicLinkAndKeepsIt) {
-  writeFileAtomically(dir_ / "real.json", "old");
-  fs::create_symlink("real.json", dir_ / "link.json");
-  writeFileAtomically(dir_ / "link.json", "new");
-  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "link.json")));
-  EXPECT_EQ(contents(dir_ / "real.json"), "new");
+TEST_F(AtomicFile, ReplacesASymbolicLinkNotTheFileItNames) {
+  // A link planted where the output goes must not redirect the write to another file.
+  writeFileAtomically(dir_ / "victim.txt", "important");
+  fs::create_symlink("victim.txt", dir_ / "out.json");
+  writeFileAtomically(dir_ / "out.json", "new");
+  EXPECT_FALSE(fs::is_symlink(fs::symlink_status(dir_ / "out.json")));
+  EXPECT_EQ(contents(dir_ / "out.json"), "new");
+  EXPECT_EQ(contents(dir_ / "victim.txt"), "important");
+}
+
+TEST_F(AtomicFile, TheReplacedFileKeepsItsPermissions) {
+  const fs::path p = dir_ / "private.json";
+  writeFileAtomically(p, "old");
+  fs::permissions(p, fs::perms::owner_read | fs::perms::owner_write);
+  writeFileAtomically(p, "new");
+  EXPECT_EQ(fs::status(p).permissions() & fs::perms::mask,
+            fs::perms::owner_read | fs::perms::owner_write);
 }
 
 TEST_F(AtomicFile, RefusesToReplaceAPipeOrAFolder) {
@@ -66,6 +77,11 @@ TEST_F(AtomicFile, RefusesToReplaceAPipeOrAFolder) {
   EXPECT_NE(errorOf([&] { writeFileAtomically(fifo, "x"); }).find("not a regular file"),
             std::string::npos);
   EXPECT_TRUE(fs::is_fifo(fs::status(fifo)));  // still the pipe
+  fs::create_symlink("pipe.json", dir_ / "to_pipe.json");  // also through a link (/dev/stdout)
+  EXPECT_NE(errorOf([&] { writeFileAtomically(dir_ / "to_pipe.json", "x"); })
+                .find("not a regular file"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "to_pipe.json")));
   fs::create_directories(dir_ / "folder");
   EXPECT_NE(errorOf([&] { writeFileAtomically(dir_ / "folder", "x"); }).find("is a folder"),
             std::string::npos);

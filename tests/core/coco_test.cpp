@@ -154,7 +154,9 @@ TEST(Coco, BadFilesNameTheProblem) {
   {
     json j = minimalFile();
     j["annotations"][0]["category_id"] = "1";
-    EXPECT_NE(messageOf(j).find("category_id must be a number"), std::string::npos);
+    EXPECT_NE(messageOf(j).find("category_id must be an integer"), std::string::npos);
+    j["annotations"][0]["category_id"] = 1.9;  // not read as 1
+    EXPECT_NE(messageOf(j).find("category_id must be an integer"), std::string::npos);
   }
 }
 

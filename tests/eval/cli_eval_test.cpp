@@ -158,12 +158,43 @@ TEST(CliEval, ASecondRunInTheSameFolderLeavesNothingOfTheFirst) {
   ASSERT_FALSE(first["plots"].empty());
   ASSERT_FALSE(first["worst"].empty());
   test::spit(tmp / "r" / "notes.txt", "mine");
+  // A run that fails leaves the earlier report whole.
+  EXPECT_EQ(test::run(kCli + " eval --labels " + quote(tmp / "typo.json") + " --report " +
+                          quote(tmp / "r"),
+                      tmp.path())
+                .exit_code,
+            2);
+  for (const auto& p : first["plots"])
+    EXPECT_TRUE(fs::exists(tmp / "r" / p.get<std::string>())) << p;
   const auto r = test::run(eval + " --no-plots --worst 0", tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const auto& p : first["plots"])
     EXPECT_FALSE(fs::exists(tmp / "r" / p.get<std::string>())) << p;
   EXPECT_FALSE(fs::exists(tmp / "r" / first["worst"][0]["overlay"].get<std::string>()));
   EXPECT_TRUE(fs::exists(tmp / "r" / "notes.txt"));
+}
+
+TEST(CliEval, AnEarlierReportRemovesNothingOutsideItsFolder) {
+  // A report.json naming files beyond its plots and overlays, and a worst/ that is a link to
+  // another folder: nothing of that is removed.
+  test::TempFolder tmp;
+  const fs::path labels = makeDataset(tmp / "set", 1, false);
+  fs::create_directories(tmp / "outside");
+  fs::create_directories(tmp / "r");
+  test::spit(tmp / "outside" / "01_keep.png", "x");
+  test::spit(tmp / "r" / "notes.txt", "mine");
+  test::spit(tmp / "keep.png", "x");
+  fs::create_directory_symlink(tmp / "outside", tmp / "r" / "worst");
+  test::spit(tmp / "r" / "report.json",
+             R"({"generator": "fingerjoint-cli eval", "plots": ["notes.txt", "../keep.png"],
+                 "worst": [{"overlay": "worst/01_keep.png"}]})");
+  const auto r = test::run(kCli + " eval --no-plots --worst 0 --labels " + quote(labels) +
+                               " --report " + quote(tmp / "r"),
+                           tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(tmp / "outside" / "01_keep.png"));
+  EXPECT_TRUE(fs::exists(tmp / "r" / "notes.txt"));
+  EXPECT_TRUE(fs::exists(tmp / "keep.png"));
 }
 
 TEST(CliEval, ABadBackgroundNamesTheImage) {

@@ -175,6 +175,16 @@ TEST(CalibrationFiles, ReadsRigidTransformsInTheirForms) {
                       "null, \"rectified\": true}], \"table_to_robot\": [[0, 1, 0, -350.5], [-1, "
                       "0, 0, 120], [0, 0, 1, 40], [0, 0, 0, 1]]}\n");
   EXPECT_EQ(loadRigidTransform(dir / "stereo.json"), j);
+  // OpenCV's own JSON matrix, and a null table_to_robot beside a transform.
+  writeFileAtomically(dir / "opencv.json",
+                      "{\"table_to_robot\": {\"type_id\": \"opencv-matrix\", \"rows\": 4, "
+                      "\"cols\": 4, \"dt\": \"d\", \"data\": [0, 1, 0, -350.5, -1, 0, 0, 120, 0, 0, "
+                      "1, 40, 0, 0, 0, 1]}}\n");
+  EXPECT_EQ(loadRigidTransform(dir / "opencv.json"), j);
+  writeFileAtomically(dir / "null.json",
+                      "{\"table_to_robot\": null, \"transform\": [[0, 1, 0, -350.5], [-1, 0, 0, "
+                      "120], [0, 0, 1, 40], [0, 0, 0, 1]]}\n");
+  EXPECT_EQ(loadRigidTransform(dir / "null.json"), j);
   writeFileAtomically(dir / "photo.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
   EXPECT_NE(errorOf([&] { loadRigidTransform(dir / "photo.png"); }).find("not a text file"),
             std::string::npos);
