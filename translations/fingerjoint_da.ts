@@ -2342,6 +2342,10 @@ Område: %5 til %6</translation>
         <translation>Stoppede med at sende scanningsmål.</translation>
     </message>
     <message>
+        <source>Scan targets are not published to the robot: %1</source>
+        <translation>Scanningsmål sendes ikke til robotten: %1</translation>
+    </message>
+    <message>
         <source>Scan targets written to %1.</source>
         <translation>Scanningsmål skrevet til %1.</translation>
     </message>

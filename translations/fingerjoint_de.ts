@@ -2341,6 +2341,10 @@ Bereich: %5 bis %6</translation>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Scan targets are not published to the robot: %1</source>
+        <translation>Scanziele werden nicht an den Roboter gesendet: %1</translation>
+    </message>
+    <message>
         <source>Scan targets written to %1.</source>
         <translation type="unfinished"></translation>
     </message>

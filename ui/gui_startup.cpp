@@ -5,6 +5,10 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QFileInfo>
+#include <QImage>
+#include <QImageWriter>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSocketNotifier>
 #include <QTimer>
@@ -27,11 +31,42 @@ void onSignal(int) {
   [[maybe_unused]] const auto n = ::write(g_signal_fd[0], &c, 1);
 }
 
-void saveScreenshots(MainWindow& window, const StartupOptions& o) {
-  if (!o.screenshot.isEmpty() && !window.grab().save(o.screenshot))
-    std::fprintf(stderr, "fingerjoint: cannot write %s\n", qPrintable(o.screenshot));
-  if (!o.patient_screenshot.isEmpty() && !window.patientWindow()->grab().save(o.patient_screenshot))
-    std::fprintf(stderr, "fingerjoint: cannot write %s\n", qPrintable(o.patient_screenshot));
+// Why `path` cannot take a screenshot, or an empty string. Checked before the run starts and again
+// when it is written, so that a mistyped path (a calibration, a labels file) is never touched.
+QString screenshotProblem(const QString& path) {
+  const QFileInfo info(path);
+  const QByteArray format = info.suffix().toLower().toLatin1();
+  if (format.isEmpty() || !QImageWriter::supportedImageFormats().contains(format))
+    return QStringLiteral("not an image file name (use .png)");
+  if (info.exists() && !info.isFile()) return QStringLiteral("is not a regular file");
+  if (!info.absoluteDir().exists()) return QStringLiteral("no such folder");
+  return {};
+}
+
+// Writes the image beside `path` and renames it over it: an existing file is replaced whole or
+// not at all.
+bool saveScreenshot(const QImage& image, const QString& path) {
+  const QString problem = screenshotProblem(path);
+  if (problem.isEmpty()) {
+    QSaveFile file(path);
+    const QByteArray format = QFileInfo(path).suffix().toLower().toLatin1();
+    if (file.open(QIODevice::WriteOnly) && image.save(&file, format.constData()) && file.commit())
+      return true;
+    std::fprintf(stderr, "fingerjoint: cannot write %s: %s\n", qPrintable(path),
+                 qPrintable(file.errorString()));
+    return false;
+  }
+  std::fprintf(stderr, "fingerjoint: cannot write %s: %s\n", qPrintable(path),
+               qPrintable(problem));
+  return false;
+}
+
+bool saveScreenshots(MainWindow& window, const StartupOptions& o) {
+  bool ok = true;
+  if (!o.screenshot.isEmpty()) ok = saveScreenshot(window.grab().toImage(), o.screenshot) && ok;
+  if (!o.patient_screenshot.isEmpty())
+    ok = saveScreenshot(window.patientWindow()->grab().toImage(), o.patient_screenshot) && ok;
+  return ok;
 }
 
 }  // namespace
@@ -107,13 +142,21 @@ StartupOptions parseCommandLine(QApplication& app, QCommandLineParser& parser) {
   }
   if (parser.isSet(quit)) {
     o.quit_after_s = parser.value(quit).toDouble(&ok);
-    if (!ok || o.quit_after_s <= 0) {
+    if (!ok || !(o.quit_after_s > 0 && o.quit_after_s <= 7 * 24 * 3600)) {
       std::fprintf(stderr, "fingerjoint: --quit-after must be a positive number of seconds\n");
       std::exit(2);
     }
   }
   o.screenshot = parser.value(shot);
   o.patient_screenshot = parser.value(pshot);
+  for (const QString& path : {o.screenshot, o.patient_screenshot}) {
+    const QString problem = path.isEmpty() ? QString() : screenshotProblem(path);
+    if (!problem.isEmpty()) {
+      std::fprintf(stderr, "fingerjoint: cannot write %s: %s\n", qPrintable(path),
+                   qPrintable(problem));
+      std::exit(2);
+    }
+  }
   o.show_patient = parser.isSet(patient) || parser.isSet(full) || !o.patient_screenshot.isEmpty();
   o.patient_full_screen = parser.isSet(full);
   o.language = parser.value(lang);
@@ -137,8 +180,10 @@ void runStartup(MainWindow& window, const StartupOptions& o) {
     QObject::connect(notifier, &QSocketNotifier::activated, &window, [&window] {
       char c;
       [[maybe_unused]] const auto n = ::read(g_signal_fd[1], &c, 1);
-      window.controller().stopSource();  // SIGTERM ends cleanly, without questions
-      QApplication::quit();
+      // SIGTERM ends cleanly, without questions: exit(), not quit(), which in Qt 6 closes the
+      // windows first and so would ask about unsaved joint sets.
+      window.endWithoutQuestions();
+      QApplication::exit(0);
     });
     struct sigaction sa {};
     sa.sa_handler = onSignal;
@@ -177,9 +222,9 @@ void runStartup(MainWindow& window, const StartupOptions& o) {
   if (o.show_patient) window.showPatientWindow(o.patient_full_screen);
   if (o.quit_after_s > 0) {
     QTimer::singleShot(static_cast<int>(o.quit_after_s * 1000), &window, [&window, o] {
-      saveScreenshots(window, o);
+      const bool saved = saveScreenshots(window, o);
       window.controller().stopSource();
-      QApplication::exit(0);
+      QApplication::exit(saved ? 0 : 1);
     });
   }
 }

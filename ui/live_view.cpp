@@ -173,6 +173,9 @@ void LiveView::paintEvent(QPaintEvent*) {
       result_.status != core::Status::Detected) {
     QStringList lines;
     for (core::Reason r : result_.reasons) lines << reasonText(r);
+    // An error says what exactly is wrong (e.g. the sizes of the frame and of the calibration).
+    if (result_.status == core::Status::Error && !result_.error_message.empty())
+      lines << QString::fromStdString(result_.error_message);
     banner = lines.join(QLatin1Char('\n'));
   }
   if (!banner.isEmpty()) {

@@ -85,6 +85,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   times_ = new QLabel(this);
   source_label_ = new QLabel(this);
   statusBar()->addWidget(source_label_, 1);
+  // A temporary message takes the source label's place instead of being drawn over it.
+  connect(statusBar(), &QStatusBar::messageChanged, source_label_,
+          [this](const QString& message) { source_label_->setVisible(message.isEmpty()); });
   statusBar()->addPermanentWidget(rates_);
   statusBar()->addPermanentWidget(times_);
 
@@ -108,6 +111,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   connect(&controller_, &ScanController::sourceProblem, this, [this](const QString& m) {
     view_->setMessage(m);
     source_label_->setText(m);
+    // Without frames nothing is held still: the panel and the patient are told no hand is seen,
+    // not left on the last frame's "Holding still".
+    const core::StabilityUpdate none;
+    panel_->setDetection(core::DetectionResult{}, none);
+    patient_->setFrame(QImage(), none);
   });
   connect(&controller_, &ScanController::sourceRecovered, this,
           [this] { source_label_->setText(controller_.pipeline().sourceDescription()); });
@@ -642,6 +650,12 @@ void MainWindow::applyStoredOptions() {
     controller_.pipeline().setStabilityOptions(core::StabilityOptions{});
   }
   patient_->setHoldTime(controller_.pipeline().stabilityOptions().hold_time_s);
+}
+
+void MainWindow::endWithoutQuestions() {
+  saveSettings();
+  controller_.stopSource();
+  patient_->close();
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

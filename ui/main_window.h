@@ -40,6 +40,9 @@ class MainWindow : public QMainWindow {
   QMenu* toolsMenu() const { return tools_menu_; }
   QMenu* sourceMenu() const { return source_menu_; }
   StereoMode* stereoMode() const { return stereo_; }
+  // Ends the run without questions (SIGTERM): keeps the settings, stops the source and closes the
+  // patient window. Unsaved joint sets are not asked about.
+  void endWithoutQuestions();
 
  public slots:
   void startDemo();

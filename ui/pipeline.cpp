@@ -60,6 +60,7 @@ void Pipeline::start(std::unique_ptr<core::FrameSource> source) {
   }
   stopping_ = false;
   running_ = true;
+  last_read_index_ = -1;
   capture_ = std::thread([this] { captureLoop(); });
   detect_ = std::thread([this] { detectLoop(); });
   writer_ = std::thread([this] { writerLoop(); });
@@ -177,6 +178,7 @@ void Pipeline::captureLoop() {
                         QString::fromStdString(e.what()));
       break;
     }
+    last_read_index_ = f.index;
     if (!live) {  // files replay at their nominal rate
       const auto due = start + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(n / fps));

@@ -49,6 +49,9 @@ class Pipeline : public QObject {
   void stop();
   bool running() const { return running_; }
   QString sourceDescription() const;
+  // The source's index of the last frame it delivered (-1 before the first): frames up to it may
+  // still come out of detection after the source has failed.
+  long long lastReadIndex() const { return last_read_index_; }
 
   void setDetectorOptions(const core::DetectorOptions& options);  // applies from the next frame
   core::DetectorOptions detectorOptions() const;
@@ -86,6 +89,7 @@ class Pipeline : public QObject {
   std::thread capture_, detect_, writer_;
   std::atomic<bool> running_{false};
   std::atomic<bool> stopping_{false};
+  std::atomic<long long> last_read_index_{-1};  // the source's index of the last frame read
 
   // Mailbox and shared state (guarded by mutex_).
   core::Frame latest_;

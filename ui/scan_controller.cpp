@@ -66,6 +66,7 @@ void ScanController::startSource(SourceFactory factory, const QString& kind) {
   source_kind_ = kind;
   retry_timer_.stop();
   failed_ = false;
+  failed_after_index_ = -1;
   std::unique_ptr<core::FrameSource> source = factory_();
   source_key_ = QString::fromStdString(source->describe());
   QImage cached;
@@ -80,6 +81,7 @@ void ScanController::startSource(SourceFactory factory, const QString& kind) {
 
 void ScanController::retrySource() {
   if (!factory_) return;
+  failed_after_index_ = -1;  // a new source counts its frames afresh
   pipeline_.start(factory_());
 }
 
@@ -146,6 +148,9 @@ void ScanController::setRecording(bool on) {
 }
 
 void ScanController::onFrame(const ProcessedFrame& frame) {
+  // A frame read before the source failed, finishing detection just after: it neither shows (it
+  // would clear the failure's message) nor counts as the source's recovery.
+  if (failed_ && frame.index <= failed_after_index_) return;
   if (failed_) {
     failed_ = false;
     retry_timer_.stop();
@@ -167,6 +172,7 @@ void ScanController::onFrame(const ProcessedFrame& frame) {
 
 void ScanController::onSourceFailed(int code, const QString& detail) {
   failed_ = true;
+  failed_after_index_ = pipeline_.lastReadIndex();
   if (ready_) {
     ready_ = false;
     emit readyToScanChanged(false);

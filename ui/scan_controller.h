@@ -72,6 +72,7 @@ class ScanController : public QObject {
   bool ready_ = false;
   bool recording_ = false;
   bool failed_ = false;
+  long long failed_after_index_ = -1;  // the source's last frame read before it failed
   QTimer retry_timer_;
 };
 

@@ -77,7 +77,7 @@ StereoMode::StereoMode(MainWindow& window)
   robot_frame_ = tools->addAction(QString(), this, [this] { openRobotFrameDialog(); });
   publish_ = tools->addAction(QString());
   publish_->setCheckable(true);
-  connect(publish_, &QAction::triggered, this, &StereoMode::setPublishing);
+  connect(publish_, &QAction::triggered, this, [this](bool on) { setPublishing(on); });
   export_ = tools->addAction(QString(), this, [this] {
     QSettings settings;
     const QString path = QFileDialog::getSaveFileName(
@@ -139,7 +139,7 @@ StereoMode::StereoMode(MainWindow& window)
     const QString error = controller_.loadCalibration(stored);
     if (!error.isEmpty()) showStatus(error);
   }
-  if (settings.value(keys::kRobotPublish, false).toBool()) setPublishing(true);
+  if (settings.value(keys::kRobotPublish, false).toBool()) setPublishing(true, true);
 }
 
 StereoMode::~StereoMode() = default;
@@ -160,7 +160,7 @@ void StereoMode::loadCalibrationFile(const QString& path) {
                  .arg(controller_.calibration()->baselineMm(), 0, 'f', 1));
 }
 
-void StereoMode::setPublishing(bool on) {
+void StereoMode::setPublishing(bool on, bool from_settings) {
   QSettings settings;
   const QString address =
       settings.value(keys::kRobotAddress, QStringLiteral("127.0.0.1")).toString();
@@ -169,12 +169,15 @@ void StereoMode::setPublishing(bool on) {
   if (ok) ok = controller_.setPublishing(on, address, static_cast<quint16>(port));
   const bool listening = controller_.publishing();
   publish_->setChecked(listening);
-  settings.setValue(keys::kRobotPublish, listening);
+  if (!from_settings) settings.setValue(keys::kRobotPublish, listening);
   if (!ok) {
     const QString why = port >= 0 && port < 65536
                             ? controller_.publishError()
                             : tr("The robot port %1 in the settings is not a TCP port.").arg(port);
-    QMessageBox::warning(&window_, tr("Robot interface"), why);
+    if (from_settings)
+      showStatus(tr("Scan targets are not published to the robot: %1").arg(why));
+    else
+      QMessageBox::warning(&window_, tr("Robot interface"), why);
     return;
   }
   showStatus(listening ? tr("Publishing scan targets to the robot on %1 port %2.")

@@ -41,7 +41,10 @@ class StereoMode : public QObject {
 
   // The commands behind the actions (also for tests).
   void loadCalibrationFile(const QString& path);
-  void setPublishing(bool on);
+  // Tools > Publish targets to robot. At start (`from_settings`) a failure is a status message, not
+  // a dialog (a dialog would hold up the start, and a headless run for ever), and the stored choice
+  // stays as the user set it.
+  void setPublishing(bool on, bool from_settings = false);
   void exportTargetsTo(const QString& path);
   StereoCalibrationDialog* openWizard();
   // The robot base frame dialog on the loaded calibration (null, with a message, without one).

@@ -29,3 +29,8 @@ fj_add_qttest(target_publisher_test)
 fj_add_qttest(stereo_pipeline_test fj_synth)
 fj_add_qttest(calibration_runner_test fj_synth)
 fj_add_qttest(robot_frame_dialog_test fj_synth)
+# The application binary's command line (screenshots and times), run as a user runs it.
+add_test(NAME gui_command_line_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_command_line_test.sh $<TARGET_FILE:fingerjoint>
+          ${CMAKE_CURRENT_BINARY_DIR}/gui_command_line_test)
+set_tests_properties(gui_command_line_test PROPERTIES TIMEOUT 200)
