@@ -1869,6 +1869,18 @@
         <translation>De gemte detektorindstillinger var ugyldige og er blevet nulstillet: %1</translation>
     </message>
     <message>
+        <source>Detector settings</source>
+        <translation>Detektorindstillinger</translation>
+    </message>
+    <message>
+        <source>Stability settings</source>
+        <translation>Stabilitetsindstillinger</translation>
+    </message>
+    <message>
+        <source>Stored stability settings were invalid and were reset: %1</source>
+        <translation>De gemte stabilitetsindstillinger var ugyldige og er blevet nulstillet: %1</translation>
+    </message>
+    <message>
         <source>Quit</source>
         <translation>Afslut</translation>
     </message>

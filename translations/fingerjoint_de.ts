@@ -1868,6 +1868,18 @@
         <translation>Die gespeicherten Detektoreinstellungen waren ungültig und wurden zurückgesetzt: %1</translation>
     </message>
     <message>
+        <source>Detector settings</source>
+        <translation>Detektoreinstellungen</translation>
+    </message>
+    <message>
+        <source>Stability settings</source>
+        <translation>Stabilitätseinstellungen</translation>
+    </message>
+    <message>
+        <source>Stored stability settings were invalid and were reset: %1</source>
+        <translation>Die gespeicherten Stabilitätseinstellungen waren ungültig und wurden zurückgesetzt: %1</translation>
+    </message>
+    <message>
         <source>Quit</source>
         <translation>Beenden</translation>
     </message>

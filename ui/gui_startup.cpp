@@ -160,6 +160,15 @@ StartupOptions parseCommandLine(QApplication& app, QCommandLineParser& parser) {
   o.show_patient = parser.isSet(patient) || parser.isSet(full) || !o.patient_screenshot.isEmpty();
   o.patient_full_screen = parser.isSet(full);
   o.language = parser.value(lang);
+  if (!o.language.isEmpty()) {
+    QStringList codes;
+    for (const LanguageInfo& l : availableLanguages()) codes << l.code;
+    if (!codes.contains(o.language)) {
+      std::fprintf(stderr, "fingerjoint: --language %s: no such translation (%s)\n",
+                   qPrintable(o.language), qPrintable(codes.join(QStringLiteral(", "))));
+      std::exit(2);
+    }
+  }
   if (!parser.positionalArguments().isEmpty()) {
     std::fprintf(stderr, "fingerjoint: unexpected argument %s (see --help)\n",
                  qPrintable(parser.positionalArguments().first()));

@@ -14,6 +14,7 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QTimer>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -634,9 +635,9 @@ void MainWindow::applyStoredOptions() {
       controller_.pipeline().setDetectorOptions(
           core::DetectorOptions::fromYaml(yaml.toStdString(), "settings"));
     } catch (const core::Error& e) {
-      statusBar()->showMessage(tr("Stored detector settings were invalid and were reset: %1")
-                                   .arg(QString::fromStdString(e.what())),
-                               8000);
+      reportStartupProblem(tr("Detector settings"),
+                           tr("Stored detector settings were invalid and were reset: %1")
+                               .arg(QString::fromStdString(e.what())));
     }
   }
   core::StabilityOptions so = controller_.pipeline().stabilityOptions();
@@ -646,10 +647,22 @@ void MainWindow::applyStoredOptions() {
   so.min_frames = st.value(keys::kStabilityMinFrames, so.min_frames).toInt();
   try {
     controller_.pipeline().setStabilityOptions(so);
-  } catch (const core::Error&) {
+  } catch (const core::Error& e) {
+    reportStartupProblem(tr("Stability settings"),
+                         tr("Stored stability settings were invalid and were reset: %1")
+                             .arg(QString::fromStdString(e.what())));
     controller_.pipeline().setStabilityOptions(core::StabilityOptions{});
   }
   patient_->setHoldTime(controller_.pipeline().stabilityOptions().hold_time_s);
+}
+
+void MainWindow::reportStartupProblem(const QString& title, const QString& text) {
+  statusBar()->showMessage(text);
+  QTimer::singleShot(0, this, [this, title, text] {
+    auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+  });
 }
 
 void MainWindow::endWithoutQuestions() {

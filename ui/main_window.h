@@ -43,6 +43,10 @@ class MainWindow : public QMainWindow {
   // Ends the run without questions (SIGTERM): keeps the settings, stops the source and closes the
   // patient window. Unsaved joint sets are not asked about.
   void endWithoutQuestions();
+  // A problem found while starting (stored settings or calibration that cannot be used): a
+  // message box that stays until dismissed, opened once the window runs and not blocking it, and
+  // the status bar's message.
+  void reportStartupProblem(const QString& title, const QString& text);
 
  public slots:
   void startDemo();

@@ -137,7 +137,7 @@ StereoMode::StereoMode(MainWindow& window)
   const QString stored = settings.value(keys::kStereoCalibration).toString();
   if (!stored.isEmpty()) {
     const QString error = controller_.loadCalibration(stored);
-    if (!error.isEmpty()) showStatus(error);
+    if (!error.isEmpty()) window_.reportStartupProblem(tr("Stereo calibration"), error);
   }
   if (settings.value(keys::kRobotPublish, false).toBool()) setPublishing(true, true);
 }

@@ -1,6 +1,7 @@
 #!/bin/bash
 # The GUI's command line: a screenshot path that is no image file is refused before the run and
-# the file there is left as it was; a good one is written; a NaN time is refused.
+# the file there is left as it was; a good one is written; a NaN time and an unknown language are
+# refused.
 # Usage: gui_command_line_test.sh FINGERJOINT_BINARY SCRATCH_DIR
 set -u
 gui=$1
@@ -24,4 +25,8 @@ head -c 8 "$dir/shot.png" | od -An -tx1 | grep -q "89 50 4e 47" || fail "shot.pn
 timeout 60 "$gui" --demo --quit-after nan 2> "$dir/err3"
 rc=$?
 [ $rc -eq 2 ] || fail "--quit-after nan gave exit code $rc, not 2"
+timeout 60 "$gui" --language xx --demo --quit-after 1 2> "$dir/err4"
+rc=$?
+[ $rc -eq 2 ] || fail "--language xx gave exit code $rc, not 2"
+grep -q "no such translation" "$dir/err4" || fail "no reason given: $(cat "$dir/err4")"
 echo "PASS"
