@@ -1881,6 +1881,10 @@
         <translation>De gemte stabilitetsindstillinger var ugyldige og er blevet nulstillet: %1</translation>
     </message>
     <message>
+        <source>Skipped a file that could not be read: %1</source>
+        <translation>Sprang en fil over, der ikke kunne læses: %1</translation>
+    </message>
+    <message>
         <source>Quit</source>
         <translation>Afslut</translation>
     </message>

@@ -1880,6 +1880,10 @@
         <translation>Die gespeicherten Stabilitätseinstellungen waren ungültig und wurden zurückgesetzt: %1</translation>
     </message>
     <message>
+        <source>Skipped a file that could not be read: %1</source>
+        <translation>Eine Datei, die nicht gelesen werden konnte, wurde übersprungen: %1</translation>
+    </message>
+    <message>
         <source>Quit</source>
         <translation>Beenden</translation>
     </message>

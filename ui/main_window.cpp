@@ -118,6 +118,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
     panel_->setDetection(core::DetectionResult{}, none);
     patient_->setFrame(QImage(), none);
   });
+  connect(&controller_.pipeline(), &Pipeline::frameSkipped, this, [this](const QString& m) {
+    statusBar()->showMessage(tr("Skipped a file that could not be read: %1").arg(m), 10000);
+  });
   connect(&controller_, &ScanController::sourceRecovered, this,
           [this] { source_label_->setText(controller_.pipeline().sourceDescription()); });
   connect(&controller_.pipeline(), &Pipeline::recordingFailed, this, [this](const QString& m) {

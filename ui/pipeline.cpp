@@ -162,6 +162,7 @@ void Pipeline::captureLoop() {
   const double fps = source->nominalFps() > 0 ? source->nominalFps() : 15.0;
   const auto start = Clock::now();
   long long n = 0;
+  int skipped_in_a_row = 0;
   core::BackgroundAccumulator accumulator;
   while (!stopping_) {
     core::Frame f;
@@ -170,7 +171,15 @@ void Pipeline::captureLoop() {
         emit sourceEnded();
         break;
       }
+      skipped_in_a_row = 0;
     } catch (const core::SourceError& e) {
+      // One unreadable file of a replay is passed over (the source has moved on to the next);
+      // a run of them, or any failure of a live source, ends the source.
+      if (!live && e.code() == core::SourceError::Code::ReadFailed && ++skipped_in_a_row < 5) {
+        emit frameSkipped(QString::fromStdString(e.what()));
+        std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / fps));
+        continue;
+      }
       emit sourceFailed(static_cast<int>(e.code()), QString::fromStdString(e.what()));
       break;
     } catch (const core::Error& e) {

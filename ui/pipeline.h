@@ -75,6 +75,9 @@ class Pipeline : public QObject {
   void frameProcessed(const fj::ui::ProcessedFrame& frame);
   void sourceFailed(int code, const QString& message);  // code: core::SourceError::Code
   void sourceEnded();
+  // A replayed file (an image of a folder) could not be read and was passed over; the replay goes
+  // on with the next one.
+  void frameSkipped(const QString& message);
   void backgroundCaptured(bool ok, const QString& message);
   void recordingFailed(const QString& message);
 
