@@ -27,6 +27,7 @@ set_tests_properties(translation_test_danish_locale PROPERTIES
   TIMEOUT 120)
 fj_add_qttest(target_publisher_test)
 fj_add_qttest(stereo_pipeline_test fj_synth)
+fj_add_qttest(pipeline_replay_test)
 fj_add_qttest(calibration_runner_test fj_synth)
 fj_add_qttest(robot_frame_dialog_test fj_synth)
 # The application binary's command line (screenshots and times), run as a user runs it.
