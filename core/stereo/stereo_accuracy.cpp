@@ -39,13 +39,16 @@ StereoTruth loadStereoTruth(const std::filesystem::path& path) {
   if (!doc.is_object()) fail("document", "must be an object");
   const std::filesystem::path dir = path.parent_path();
   StereoTruth truth;
-  auto resolve = [&](const json& v) {
-    return v.is_string() ? dir / v.get<std::string>() : std::filesystem::path();
+  auto resolve = [&](const json& v, const std::string& where) {
+    if (v.is_null()) return std::filesystem::path();
+    if (!v.is_string()) fail(where, "must be a file name");
+    return dir / v.get<std::string>();
   };
-  if (doc.contains("calibration")) truth.calibration = resolve(doc["calibration"]);
+  if (doc.contains("calibration")) truth.calibration = resolve(doc["calibration"], "calibration");
   if (doc.contains("backgrounds") && doc["backgrounds"].is_object()) {
-    truth.background_left = resolve(doc["backgrounds"].value("left", json()));
-    truth.background_right = resolve(doc["backgrounds"].value("right", json()));
+    truth.background_left = resolve(doc["backgrounds"].value("left", json()), "backgrounds.left");
+    truth.background_right =
+        resolve(doc["backgrounds"].value("right", json()), "backgrounds.right");
   }
   if (!doc.contains("pairs") || !doc["pairs"].is_array()) fail("pairs", "must be an array");
   const json& pairs = doc["pairs"];

@@ -129,6 +129,21 @@ TEST(CliStereo, RefusesBadInputsWithAClearMessage) {
   TempDir out;
   std::ofstream(out / "bad.yaml") << "%YAML:1.0\n---\ncalibration_format: "
                                      "fingerjoint_stereo_calibration\nformat_version: 1\n";
+  // A truth file whose calibration is no file name says so (it said "a calibration file is
+  // needed").
+  {
+    std::ifstream in(set / "truth.json");
+    nlohmann::json t = nlohmann::json::parse(in);
+    t["calibration"] = 5;
+    std::ofstream(set / "bad_truth.json") << t.dump();
+  }
+  const RunResult bad_truth =
+      run("detect-stereo --truth " + q(set / "bad_truth.json") + " --json " + q(out / "t.json"));
+  fs::remove(set / "bad_truth.json");
+  EXPECT_EQ(bad_truth.exit_code, 2);
+  EXPECT_NE(bad_truth.output.find("calibration: must be a file name"), std::string::npos)
+      << bad_truth.output;
+
   RunResult r = run("detect-stereo --calibration " + q(out / "bad.yaml") + " " +
                     q(set / "left" / "0001.png") + " " + q(set / "right" / "0001.png") +
                     " --json " + q(out / "o.json"));
