@@ -41,10 +41,10 @@ cv::Mat decimate(const cv::Mat& bgr, int scale) {
   const int w = bgr.cols / scale, h = bgr.rows / scale;
   cv::Mat out;
   if (scale == 2 || scale > 16) {
-    // Beyond 16 the column sums below would overflow 16 bits (16 x 16 x 255 still fits); such
-    // factors (frames over 6000 px wide) are rare enough for OpenCV's generic area path.
     // OpenCV vectorises its 2x2 area path (and rounds it half up); larger factors fall back to a
     // per-pixel loop over all scale x scale source offsets, which the separable sums below beat.
+    // Beyond 16 those sums would overflow 16 bits (16 x 16 x 255 still fits): such factors
+    // (frames over 6000 px wide) are rare enough for OpenCV's generic path.
     cv::resize(bgr(cv::Rect(0, 0, w * scale, h * scale)), out, cv::Size(w, h), 0, 0,
                cv::INTER_AREA);
     return out;
@@ -149,17 +149,20 @@ SegmentationResult segmentHand(const cv::Mat& small_bgr, const TableModel& table
       const int s = (c0 & 0xFF) + (c1 & 0xFF) + (c2 & 0xFF);
       out[x] = static_cast<unsigned char>(std::min(s, 255));
       bool fg = s >= threshold;
+      bool shadow = false;
       if (fg && shadow_test && a[0] <= b[0] && a[1] <= b[1] && a[2] <= b[2]) {
         // Darker in every channel: a cast shadow when the colour stays the table's.
         const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
         if (sb >= chroma_min_sum && sa * 1024LL >= shadow_min * sb) {
           const long long d0 = chromaDiff(a, b, 0, sa, sb), d1 = chromaDiff(a, b, 1, sa, sb);
-          fg = std::max({std::abs(d0), std::abs(d1), std::abs(d0 + d1)}) * 1024 >
-               std::max(shadow_k * sb, chroma_noise) * sa;
+          shadow = std::max({std::abs(d0), std::abs(d1), std::abs(d0 + d1)}) * 1024 <=
+                   std::max(shadow_k * sb, chroma_noise) * sa;
+          fg = !shadow;
         }
       }
       core[x] = fg && ((c0 | c1 | c2) & RateOfChangeLut::kCoreBit) ? 255 : 0;
-      if (!fg && chroma_k > 0) {
+      // A shadow stays table: the colour test below is not asked about it.
+      if (!fg && !shadow && chroma_k > 0) {
         const int sa = a[0] + a[1] + a[2] + 3 * off, sb = b[0] + b[1] + b[2] + 3 * off;
         if (sa >= chroma_min_sum && sb >= chroma_min_sum) {
           const long long lim = std::max(chroma_k * sb, chroma_noise) * sa;
