@@ -9,20 +9,20 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Reference right hand (scale 1: middle MCP to wrist crease 85 mm, hand length 175.8 mm).
+// Reference right hand (scale 1: middle MCP to wrist crease 85 mm, hand length 172.9 mm).
 struct FingerRef {
   Eigen::Vector2d mcp;
-  double proximal, middle, distal;  // Buryanov et al. 2010, mm
+  double proximal, middle, distal;  // mm, as seen from above (hand_model.h)
   std::array<double, 4> radii;      // at MCP, PIP, DIP, distal end of the axis, mm
 };
 const std::array<FingerRef, 4> kFingerRef = {{
-    {{-25.5, 81.0}, 39.8, 22.4, 15.8, {9.5, 8.2, 7.1, 6.5}},  // index
-    {{-7.0, 85.0}, 44.6, 26.3, 17.4, {9.6, 8.4, 7.3, 6.6}},   // middle
-    {{11.0, 81.5}, 41.4, 25.7, 17.3, {9.0, 7.9, 6.9, 6.3}},   // ring
-    {{27.5, 73.0}, 32.7, 18.1, 16.0, {8.0, 7.0, 6.2, 5.7}},   // little
+    {{-25.5, 81.0}, 37.0, 22.4, 15.8, {9.5, 8.2, 7.1, 6.5}},  // index
+    {{-7.0, 85.0}, 41.7, 26.3, 17.4, {9.6, 8.4, 7.3, 6.6}},   // middle
+    {{11.0, 81.5}, 38.7, 24.9, 16.7, {9.0, 7.9, 6.9, 6.3}},   // ring
+    {{27.5, 73.0}, 28.9, 17.1, 15.1, {8.0, 7.0, 6.2, 5.7}},   // little
 }};
 constexpr double kPad = 2.5;  // fingertip pad beyond the distal phalanx, mm
-constexpr double kRefHandLength = 85.0 + 44.6 + 26.3 + 17.4 + kPad;
+constexpr double kRefHandLength = 85.0 + 41.7 + 26.3 + 17.4 + kPad;
 constexpr double kRefFingerWidth = 2.0 * 8.4;
 
 Eigen::Vector2d dirOf(double angle_rad) {
@@ -189,13 +189,15 @@ HandModel sampleHand(Rng& rng, const HandOptions& o) {
   {
     const double prox_angle = angle[0] - h.thumb_abduction_deg * kDeg;
     const double meta_angle = prox_angle - rng.uniform(8.0, 16.0) * kDeg;
-    const std::array<double, 4> r = {12.0 * w, 10.8 * w, 10.2 * w, 9.0 * w};
-    const std::array<double, 3> lens = {45.0 * s, 31.0 * s, (24.0 + kPad) * s - r[3]};
+    // Seen from above the thumb shows its depth, not its breadth: about 1.15 finger widths at the
+    // IP, as on the labelled photos.
+    const std::array<double, 4> r = {12.0 * w, 10.0 * w, 9.5 * w, 8.4 * w};
+    const std::array<double, 3> lens = {45.0 * s, 22.8 * s, (20.7 + kPad) * s - r[3]};
     const Eigen::Vector3d cmc(-21.0 * s, 23.0 * s, 11.5 * w);
     const std::array<double, 2> bends = {prox_angle - meta_angle, rng.uniform(2.0, 12.0) * kDeg};
     const std::array<double, 3> heights = {r[1], r[2] + rng.uniform(0.0, 1.5) * s, r[3]};
     SynthFinger f = buildChain(cmc, meta_angle, lens, r, bends, heights);
-    f.distal_length = (24.0 + kPad) * s;
+    f.distal_length = (20.7 + kPad) * s;
     // The thumb lies on its side: its nail faces partly up, rolled away from the index.
     f.nail_roll = rng.uniform(35.0, 65.0) * kDeg;
     const Eigen::Vector2d d = (f.joints[3] - f.joints[2]).head<2>().normalized();

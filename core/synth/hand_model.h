@@ -7,13 +7,19 @@
 // lies on the -x side (palm-down, seen from above); a left hand is the mirror image (x -> -x). A
 // HandPose places the local frame on the table (rotation about z, then translation).
 //
-// Anatomy: phalanx lengths (distal : middle : proximal, mm) from Buryanov A., Kotiuk V.,
-// "Proportions of hand segments", Int. J. Morphol. 28(3):755-758, 2010: index 15.8:22.4:39.8,
-// middle 17.4:26.3:44.6, ring 17.3:25.7:41.4, little 16.0:18.1:32.7, scaled with the hand length
-// (wrist crease to middle fingertip, 165-205 mm). The thumb (metacarpal 45, proximal 31, distal 24
-// mm at the reference size), the metacarpal-head positions, widths and heights are approximate
-// values chosen to look like adult hands, not taken from that paper. The fingertip pad adds 2.5 mm
-// beyond the distal phalanx.
+// Anatomy: the phalanx lengths start from Buryanov A., Kotiuk V., "Proportions of hand segments",
+// Int. J. Morphol. 28(3):755-758, 2010 (distal : middle : proximal, mm: index 15.8:22.4:39.8,
+// middle 17.4:26.3:44.6, ring 17.3:25.7:41.4, little 16.0:18.1:32.7), scaled with the hand length
+// (wrist crease to middle fingertip, 165-205 mm). Those are bone lengths; the joints are seen, and
+// labelled, on the back of the hand, and there the person-made labels of 46 real hands
+// (../shared/data/11k_dorsal) put the MCP 0.15-0.2 finger widths nearer the PIP than the bones do
+// and the thumb, which lies on its side, foreshortened, 0.7 finger widths shorter from tip to MCP
+// than its bones (proximal 31, distal 24 mm). So each finger keeps Buryanov's distal : middle
+// split, while its tip->PIP and PIP->MCP lengths, and the thumb's tip->IP and IP->MCP, take the
+// labels' medians in finger widths (test
+// SynthGenerator.JointsHaveTheProportionsOfTheLabelledHands). The thumb's metacarpal (45 mm at the
+// reference size), the metacarpal-head positions, widths and heights are approximate values chosen
+// to look like adult hands. The fingertip pad adds 2.5 mm beyond the distal phalanx.
 #pragma once
 
 #include <Eigen/Core>

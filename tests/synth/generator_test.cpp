@@ -176,6 +176,45 @@ TEST(SynthGenerator, TruthMatchesTheRenderedHand) {
   EXPECT_LT(median, 1.25);
 }
 
+// The joints lie where the person-made labels of ../shared/data/11k_dorsal put them on real hands
+// seen from above: the medians over its 46 labelled images (tip->PIP and PIP->MCP per finger, the
+// thumb's tip->IP and tip->MCP, in finger widths; the label medians' standard error is about
+// 0.03 FW). Bone lengths alone give a proximal phalanx 0.15-0.2 FW and a thumb 0.7 FW longer.
+TEST(SynthGenerator, JointsHaveTheProportionsOfTheLabelledHands) {
+  const SynthGenerator gen(options(5));
+  struct Span {
+    Finger finger;
+    JointKind from, to;
+    double label_median_fw;
+  };
+  const std::array<Span, 10> spans = {{{Finger::Thumb, JointKind::Tip, JointKind::Pip, 1.38},
+                                       {Finger::Thumb, JointKind::Tip, JointKind::Mcp, 2.70},
+                                       {Finger::Index, JointKind::Tip, JointKind::Pip, 2.40},
+                                       {Finger::Index, JointKind::Pip, JointKind::Mcp, 2.21},
+                                       {Finger::Middle, JointKind::Tip, JointKind::Pip, 2.75},
+                                       {Finger::Middle, JointKind::Pip, JointKind::Mcp, 2.51},
+                                       {Finger::Ring, JointKind::Tip, JointKind::Pip, 2.61},
+                                       {Finger::Ring, JointKind::Pip, JointKind::Mcp, 2.32},
+                                       {Finger::Little, JointKind::Tip, JointKind::Pip, 2.06},
+                                       {Finger::Little, JointKind::Pip, JointKind::Mcp, 1.74}}};
+  std::array<std::vector<double>, spans.size()> fw;
+  for (int i = 0; i < 24; ++i) {
+    const SynthView& v = gen.frame(i).truth.view;
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+      const auto& a = v.keypoints[keypointIndex(spans[k].finger, spans[k].from)];
+      const auto& b = v.keypoints[keypointIndex(spans[k].finger, spans[k].to)];
+      if (a.visibility == 0 || b.visibility == 0) continue;
+      fw[k].push_back((a.px - b.px).norm() / v.finger_width_px);
+    }
+  }
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    SCOPED_TRACE("span " + std::to_string(k));
+    ASSERT_GE(fw[k].size(), 20u);
+    std::nth_element(fw[k].begin(), fw[k].begin() + fw[k].size() / 2, fw[k].end());
+    EXPECT_NEAR(fw[k][fw[k].size() / 2], spans[k].label_median_fw, 0.1);
+  }
+}
+
 TEST(SynthGenerator, BothTableColours) {
   for (TableChoice choice : {TableChoice::Dark, TableChoice::Light}) {
     SynthOptions o = options(31);
