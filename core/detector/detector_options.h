@@ -21,16 +21,17 @@ struct SegmentationOptions {
   double ratio_offset = 6.0;  // grey levels added to a and b before the ratio (dark-table noise)
   double min_change = 30.0;   // summed |a-b| of the changed channels that makes a pixel hand
   double noise_factor = 6.0;  // min_change is raised to this many noise sigmas of the frame
-  double chroma_threshold = 0.055;   // change of chromaticity (r,g,b)/sum that also marks a pixel
+  double chroma_threshold = 0.03;    // change of chromaticity (r,g,b)/sum that also marks a pixel
                                      // as hand: catches nails and pale skin on a white table that
-                                     // differ in colour but hardly in intensity (shadows do not)
+                                     // differ in colour but hardly in intensity (shadows do not;
+                                     // the palest skin is about 0.045 from a neutral grey table)
   double chroma_noise_factor = 3.0;  // ... and by this many noise sigmas of the chromaticity
   double shadow_chroma_threshold = 0.025;  // a pixel darker than the stored empty table in
                                            // every channel but of its chromaticity within this
                                            // (or within noise) is a cast shadow, not hand (0:
                                            // off; unused against an estimated table)
-  double shadow_min_brightness = 0.3;  // ... if it keeps at least this share of the table's
-                                       // brightness (darker is no shadow)
+  double shadow_min_brightness = 0.3;      // ... if it keeps at least this share of the table's
+                                           // brightness (darker is no shadow)
   double core_ratio_threshold =
       1.6;                        // a channel ratio beyond this marks certain hand: the seed of the
                                   // boundary refinement (shadows and pale nails stay below it)

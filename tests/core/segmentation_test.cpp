@@ -185,6 +185,39 @@ TEST(Segmentation, ShadowTestNeedsAStoredTable) {
   EXPECT_EQ(cv::countNonZero(on.mask != off.mask), 0);
 }
 
+TEST(Segmentation, PaleSkinOnAGreyTableOfItsBrightnessIsHand) {
+  // The palest skin (RGB 217, 182, 161) lit as brightly as a neutral grey table (205, 201, 198):
+  // no channel changes by the ratio threshold (1.23 at most), only the colour does (chromaticity
+  // 0.048 apart). Against the stored table and against one estimated from the border, the
+  // chromaticity test makes it hand; at 0.055 (the earlier threshold) most of it was table.
+  const auto h = drawSyntheticHand();
+  cv::Mat table(h.mask.size(), CV_8UC3, cv::Scalar(198, 201, 205));
+  cv::Mat img = table.clone();
+  img.setTo(cv::Scalar(161, 182, 217), h.mask);
+  cv::RNG rng(7);
+  for (cv::Mat* m : {&table, &img}) {
+    cv::Mat noise(m->size(), CV_16SC3);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.5);
+    cv::Mat sum;
+    cv::add(*m, noise, sum, cv::noArray(), CV_16SC3);
+    sum.convertTo(*m, CV_8UC3);
+  }
+  SegmentationOptions o;
+  for (const TableModel& t :
+       {storedTable(table, 1.5), estimateTableFromBorder(img, o.border_fraction)}) {
+    SCOPED_TRACE(t.estimated ? "estimated table" : "stored table");
+    const SegmentationResult r = segmentHand(img, t, RateOfChangeLut(o), o);
+    ASSERT_TRUE(r.found);
+    const auto [recall, precision] = overlap(r.mask, h.mask);
+    EXPECT_GT(recall, 0.97);
+    EXPECT_GT(precision, 0.97);
+    SegmentationOptions earlier = o;
+    earlier.chroma_threshold = 0.055;
+    const SegmentationResult missed = segmentHand(img, t, RateOfChangeLut(earlier), earlier);
+    EXPECT_LT(cv::countNonZero(missed.raw_mask & h.mask), 0.5 * cv::countNonZero(h.mask));
+  }
+}
+
 TEST(Segmentation, ObjectTooSmallForAHand) {
   cv::Mat bg(300, 400, CV_8UC3, cv::Scalar(220, 222, 225));
   cv::Mat img = bg.clone();

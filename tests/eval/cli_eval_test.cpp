@@ -152,7 +152,8 @@ TEST(CliEval, ASecondRunInTheSameFolderLeavesNothingOfTheFirst) {
   // The plots and overlays the first run recorded go; a file of the user's stays.
   test::TempFolder tmp;
   const fs::path labels = makeDataset(tmp / "set", 2, false);
-  const std::string eval = kCli + " eval --labels " + quote(labels) + " --report " + quote(tmp / "r");
+  const std::string eval =
+      kCli + " eval --labels " + quote(labels) + " --report " + quote(tmp / "r");
   ASSERT_EQ(test::run(eval + " --worst 1", tmp.path()).exit_code, 0);
   const json first = readJson(tmp / "r" / "report.json");
   ASSERT_FALSE(first["plots"].empty());
@@ -401,18 +402,19 @@ namespace {
 // The foundation issue's synthetic set (200 frames, seed 11, both tables), end to end through the
 // CLI with verification off, as the README's command runs it. The target (99 % of MCPs and
 // PIPs within 0.5 FW) is NOT met and not claimed here: this guards the measured level against
-// regressions. Measured: MCP 72.5 %, PIP 89.9 % of 955 detected fingers; dark table MCP 73.3 %,
-// PIP 92.4 %; light table MCP 71.7 %, PIP 87.7 % (before the segmentation's shadow test the light
-// table gave MCP 62.7 %, PIP 75.6 % of 450: the floors catch that).
+// regressions. Measured: MCP 90.0 %, PIP 94.8 % of 945 detected fingers; dark table MCP 91.4 %,
+// PIP 94.8 %; light table MCP 88.7 %, PIP 94.9 % (with the earlier chromaticity threshold, 0.055,
+// the light table gave MCP 80.8 %, PIP 86.3 %, and before the shadow test PIP 75.6 %: the floors
+// catch both).
 TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
   test::TempFolder tmp;
   const auto synth = test::run(
       kCli + " synth --count 200 --seed 11 --table mixed --out " + quote(tmp / "s200"), tmp.path());
   ASSERT_EQ(synth.exit_code, 0) << synth.err;
-  const auto r = test::run(kCli + " eval --no-verify --no-plots --worst 0 --labels " +
-                               quote(tmp / "s200" / "labels.json") + " --report " +
-                               quote(tmp / "r"),
-                           tmp.path());
+  const auto r =
+      test::run(kCli + " eval --no-verify --no-plots --worst 0 --labels " +
+                    quote(tmp / "s200" / "labels.json") + " --report " + quote(tmp / "r"),
+                tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = readJson(tmp / "r" / "report.json");
   auto share = [](const json& per_kind, const std::string& kind) {
@@ -425,12 +427,12 @@ TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
       EXPECT_GE(k["detected"].get<int>(), 900);
     }
   }
-  EXPECT_GE(share(j["per_kind"], "mcp"), 0.70);
-  EXPECT_GE(share(j["per_kind"], "pip"), 0.87);
+  EXPECT_GE(share(j["per_kind"], "mcp"), 0.87);
+  EXPECT_GE(share(j["per_kind"], "pip"), 0.92);
   ASSERT_EQ(j["splits"]["table"].size(), 2u);
   for (const json& t : j["splits"]["table"]) {
-    EXPECT_GE(t["per_kind"]["mcp"]["d"]["within_0_5fw"].get<double>(), 0.68) << t["value"];
-    EXPECT_GE(t["per_kind"]["pip"]["d"]["within_0_5fw"].get<double>(), 0.85) << t["value"];
+    EXPECT_GE(t["per_kind"]["mcp"]["d"]["within_0_5fw"].get<double>(), 0.85) << t["value"];
+    EXPECT_GE(t["per_kind"]["pip"]["d"]["within_0_5fw"].get<double>(), 0.91) << t["value"];
   }
 }
 
