@@ -336,17 +336,31 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
     double cost = 0.0;        // prior cost of taking two caps as one fingertip (merged pairs)
   };
   std::vector<Cand> cands;
+  // A fingertip pressed against a longer neighbour turns only by its free side, less when it leans
+  // on the neighbour, before the notch between the two (the outline then runs on along the
+  // neighbour's side): beside such a notch, within the cap's arc, 0.85 of the turn suffices. (0.75
+  // to 0.85 gave about the same on the photos and the synthetic hands; from 0.7 down palm corners
+  // beside a web pass too, and the dark-table photos lose.)
+  std::vector<double> need(static_cast<std::size_t>(n), min_turn);
+  {
+    const double notch = -0.5;  // rad over the local window: a sharp concave bend
+    for (int k = half; k + half < n; ++k) {
+      bool beside = false;
+      for (int j = k - half; j <= k + half && !beside; ++j) beside = localTurn(j) < notch;
+      if (beside) need[k] = 0.85 * min_turn;
+    }
+  }
   // A cap: a run of points that see a large convex turn and do not bend the concave way
   // themselves. Its apex is the point furthest from the chord across the run's arc.
   for (int k = half; k + half < n;) {
-    if (turn[k] < min_turn || localTurn(k) < 0.0) {
+    if (turn[k] < need[k] || localTurn(k) < 0.0) {
       ++k;
       continue;
     }
     int e = k;
     double best_turn = turn[k];
     int a = arc_a[k], b = arc_b[k];
-    while (e + 1 + half < n && turn[e + 1] >= min_turn && localTurn(e + 1) >= 0.0) {
+    while (e + 1 + half < n && turn[e + 1] >= need[e + 1] && localTurn(e + 1) >= 0.0) {
       ++e;
       best_turn = std::max(best_turn, turn[e]);
       a = std::min(a, arc_a[e]);

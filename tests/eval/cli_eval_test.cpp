@@ -402,10 +402,10 @@ namespace {
 // The foundation issue's synthetic set (200 frames, seed 11, both tables), end to end through the
 // CLI with verification off, as the README's command runs it. The target (99 % of MCPs and
 // PIPs within 0.5 FW) is NOT met and not claimed here: this guards the measured level against
-// regressions. Measured: MCP 90.0 %, PIP 94.8 % of 945 detected fingers; dark table MCP 91.4 %,
-// PIP 94.8 %; light table MCP 88.7 %, PIP 94.9 % (with the earlier chromaticity threshold, 0.055,
-// the light table gave MCP 80.8 %, PIP 86.3 %, and before the shadow test PIP 75.6 %: the floors
-// catch both).
+// regressions. Measured: MCP 89.8 %, PIP 94.9 % of 970 detected fingers (945 before fingertips
+// pressed against a neighbour were found); dark table MCP 91.2 %, PIP 95.0 %; light table MCP
+// 88.5 %, PIP 94.8 % (with the earlier chromaticity threshold, 0.055, the light table gave MCP
+// 80.8 %, PIP 86.3 %, and before the shadow test PIP 75.6 %: the floors catch both).
 TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
   test::TempFolder tmp;
   const auto synth = test::run(
@@ -424,7 +424,7 @@ TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
   };
   for (const json& k : j["per_kind"]) {
     if (k["name"] == "pip") {
-      EXPECT_GE(k["detected"].get<int>(), 900);
+      EXPECT_GE(k["detected"].get<int>(), 960);
     }
   }
   EXPECT_GE(share(j["per_kind"], "mcp"), 0.87);
