@@ -95,7 +95,9 @@ void scoreImage(ImageEval& im, const ImageLabels* labels) {
           p.error = pointError(p.detected_pos, p.truth, dir, im.fw_px);
           if (std::isfinite(p.error.d_fw)) {
             if (!(im.max_d_fw >= p.error.d_fw)) im.max_d_fw = p.error.d_fw;
-            if (p.error.d_fw > kBadFrameFw) im.bad = true;
+            // A frame is bad for the robot when a joint it would scan is misplaced; the tips and
+            // the webs are not scanned.
+            if (p.error.d_fw > kBadFrameFw && !s.is_gap && s.kind != JointKind::Tip) im.bad = true;
           }
         }
       }

@@ -24,7 +24,7 @@
 
 namespace fj::core {
 
-inline constexpr double kBadFrameFw = 0.5;  // a point beyond this many FW makes a frame bad
+inline constexpr double kBadFrameFw = 0.5;  // a joint beyond this many FW makes a frame bad
 
 struct ScoredPoint {
   int slot = 0;             // index into pointSlots()
@@ -58,7 +58,8 @@ struct ImageEval {
   std::string fw_source;  // "labels", "detector" or ""
   std::vector<ScoredPoint> points;  // one per labelled point (also when not evaluated)
   double max_d_fw = std::numeric_limits<double>::quiet_NaN();  // over detected points
-  bool bad = false;  // has_joints and some labelled point detected beyond kBadFrameFw
+  bool bad = false;  // has_joints and some labelled joint (MCP, PIP or the thumb's IP, DIP; not
+                     // a tip or a web) detected beyond kBadFrameFw
 
   std::vector<cv::Rect2d> boxes;  // person-drawn fingertip boxes, when known
   int tips_in_boxes = -1;         // frames with joints and boxes: tips placed in distinct boxes

@@ -296,7 +296,9 @@ json reportJson(const EvalRun& run, const ReportFiles& files) {
       {"shares",
        "fractions 0..1 of the detected points; bins of |e|, upper edge inclusive; gt = beyond "
        "(failure bin)"},
-      {"bad_frame", "some labelled point detected beyond 0.5 FW"}};
+      {"bad_frame",
+       "some labelled joint (MCP, PIP or the thumb's IP, DIP; not a tip or a web) detected "
+       "beyond 0.5 FW"}};
   j["counts"] = json{{"images_listed", s.images_listed},
                      {"labelled_images", s.labelled_images},
                      {"evaluated", s.evaluated},
@@ -557,9 +559,9 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
     for (std::size_t i = 0; i < split_kinds.size(); ++i) o << "---|---|";
     o << "\n";
     for (const auto& g : s.splits) {
-      o << "| " << cell(g.key + " = " + g.value) << " | " << g.images << " | " << g.accepted << " | "
-        << g.points.detected << " of " << g.points.labelled << " | " << pct(g.points.d.within_0_5fw)
-        << " | " << md(g.points.d.median_abs_fw, 3) << " |";
+      o << "| " << cell(g.key + " = " + g.value) << " | " << g.images << " | " << g.accepted
+        << " | " << g.points.detected << " of " << g.points.labelled << " | "
+        << pct(g.points.d.within_0_5fw) << " | " << md(g.points.d.median_abs_fw, 3) << " |";
       for (const auto& k : split_kinds) {
         const auto it = std::find_if(g.per_kind.begin(), g.per_kind.end(),
                                      [&](const PointSummary& p) { return p.name == k; });
@@ -580,9 +582,9 @@ std::string reportMarkdown(const EvalRun& run, const ReportFiles& files) {
   } else {
     o << "Of " << v.judged << " labelled frames that reached the joints, " << v.rejected
       << " were rejected; " << v.rejected_bad
-      << " of those really had a point beyond 0.5 FW (precision " << pct(v.precision) << "). Of "
-      << v.rejected_bad + v.accepted_bad << " bad frames, " << v.rejected_bad
-      << " were rejected (recall " << pct(v.recall) << ").\n\n";
+      << " of those really had a joint (MCP, PIP, DIP) beyond 0.5 FW (precision "
+      << pct(v.precision) << "). Of " << v.rejected_bad + v.accepted_bad << " bad frames, "
+      << v.rejected_bad << " were rejected (recall " << pct(v.recall) << ").\n\n";
   }
   if (!v.rejection_reasons.empty()) {
     o << "Rejection reasons (all images with joints): ";
@@ -698,7 +700,8 @@ void removeEarlierRunOutputs(const fs::path& dir) {
   std::vector<fs::path> remove;
   if (old.contains("plots") && old["plots"].is_array())
     for (const json& p : old["plots"])
-      if (p.is_string() && isPng(p.get<std::string>())) remove.push_back(dir / p.get<std::string>());
+      if (p.is_string() && isPng(p.get<std::string>()))
+        remove.push_back(dir / p.get<std::string>());
   const bool worst_dir = fs::is_directory(fs::symlink_status(dir / "worst", ec));
   if (worst_dir && old.contains("worst") && old["worst"].is_array())
     for (const json& w : old["worst"]) {

@@ -38,6 +38,25 @@ TEST(ScoreImage, DetectorWidthWhenNotLabelled) {
   EXPECT_TRUE(im.bad);
 }
 
+TEST(ScoreImage, OnlyAMisplacedJointMakesAFrameBad) {
+  // The robot scans the joints: a tip or a web 1.5 FW off leaves the frame good (its error is still
+  // scored), an MCP, a PIP or the thumb's IP 0.75 FW off makes it bad.
+  const ImageLabels lab = truthLabels("a.png");
+  DetectionResult r = detection();
+  r.fingers[2].tip.pos += cv::Point2f(0, 30);
+  r.gaps[0].pos += cv::Point2f(30, 0);
+  const ImageEval tip_and_web = scored("a.png", r, &lab);
+  EXPECT_NEAR(tip_and_web.max_d_fw, 1.5, 1e-5);
+  EXPECT_FALSE(tip_and_web.bad);
+  for (const JointKind k : {JointKind::Mcp, JointKind::Pip}) {
+    for (const int f : {0, 3}) {
+      DetectionResult j = detection();
+      (k == JointKind::Mcp ? j.fingers[f].mcp : j.fingers[f].pip).pos += cv::Point2f(0, 15);
+      EXPECT_TRUE(scored("a.png", j, &lab).bad) << "finger " << f;
+    }
+  }
+}
+
 TEST(ScoreImage, NoJointsNothingDetected) {
   const ImageLabels lab = truthLabels("a.png");
   DetectionResult r;
@@ -84,7 +103,7 @@ class SummaryTest : public ::testing::Test {
     images.back().result.timing.total_ms = 20.0;
     // Refused by verification: one really bad, one good.
     DetectionResult rb = detection();
-    rb.fingers[0].tip.pos += cv::Point2f(0, -30);
+    rb.fingers[0].pip.pos += cv::Point2f(0, -30);  // the thumb's IP, 1.5 FW off
     rb.status = Status::Rejected;
     rb.reasons = {Reason::FingerLengthImplausible};
     images.push_back(scored("rej_bad.png", rb, &labels[2]));
