@@ -344,11 +344,10 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
   std::vector<double> need(static_cast<std::size_t>(n), min_turn);
   {
     const double notch = -0.5;  // rad over the local window: a sharp concave bend
-    for (int k = half; k + half < n; ++k) {
-      bool beside = false;
-      for (int j = k - half; j <= k + half && !beside; ++j) beside = localTurn(j) < notch;
-      if (beside) need[k] = 0.85 * min_turn;
-    }
+    std::vector<int> notches_before(static_cast<std::size_t>(n) + 1, 0);  // prefix counts
+    for (int j = 0; j < n; ++j) notches_before[j + 1] = notches_before[j] + (localTurn(j) < notch);
+    for (int k = half; k + half < n; ++k)
+      if (notches_before[k + half + 1] > notches_before[k - half]) need[k] = 0.85 * min_turn;
   }
   // A cap: a run of points that see a large convex turn and do not bend the concave way
   // themselves. Its apex is the point furthest from the chord across the run's arc.
