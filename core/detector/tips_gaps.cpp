@@ -449,9 +449,12 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
   }
   // The five tips for each end the thumb may be at; the thumb's own evidence decides between the
   // two. The thumb is the end tip set furthest apart from its neighbour (the widest angle at the
-  // palm centre) with the deepest gap: the thumb-index web reaches much nearer the palm than
-  // ring-little. A choice whose thumb that evidence puts at the other end pays for it (a hand
-  // model that only fits with a palm corner as its thumb is no hand).
+  // palm centre) with the deepest gap: the thumb-index web reaches nearer the palm than
+  // ring-little. The angle counts twice: on the 11k photos it is the clearer cue (on 1 of 630
+  // correctly oriented hands it favours the other end, the webs' depths on 159), and a thumb lying
+  // close along the index, its web shallow, must not be outvoted by its web. A choice whose thumb
+  // that evidence puts at the other end pays for it (a hand model that only fits with a palm corner
+  // as its thumb is no hand).
   std::vector<TipCandidate> tc;
   for (const Cand& c : cands) tc.push_back({c.pos, c.score, c.first, c.last, c.cost});
   struct Choice {
@@ -493,7 +496,7 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
     };
     const double gap_first = cv::norm(r.contour[ch.gk[0]] - P) + 1e-3,
                  gap_last = cv::norm(r.contour[ch.gk[3]] - P) + 1e-3;
-    ch.score = std::log(angleAt(0, 1) / angleAt(3, 4)) + std::log(gap_last / gap_first);
+    ch.score = 2.0 * std::log(angleAt(0, 1) / angleAt(3, 4)) + std::log(gap_last / gap_first);
     const double agree = end == 0 ? ch.score : -ch.score;  // > 0: the thumb is where it was put
     if (agree < -0.2) continue;  // its own evidence says the thumb is at the other end
     ch.ok = true;
