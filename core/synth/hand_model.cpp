@@ -188,12 +188,16 @@ HandModel sampleHand(Rng& rng, const HandOptions& o) {
   h.thumb_abduction_deg = rng.uniform(25.0, 60.0);
   {
     const double prox_angle = angle[0] - h.thumb_abduction_deg * kDeg;
-    const double meta_angle = prox_angle - rng.uniform(8.0, 16.0) * kDeg;
+    const double meta_angle = prox_angle - rng.uniform(4.0, 10.0) * kDeg;
     // Seen from above the thumb shows its depth, not its breadth: about 1.15 finger widths at the
     // IP, as on the labelled photos.
     const std::array<double, 4> r = {12.0 * w, 10.0 * w, 9.5 * w, 8.4 * w};
-    const std::array<double, 3> lens = {45.0 * s, 22.8 * s, (20.7 + kPad) * s - r[3]};
-    const Eigen::Vector3d cmc(-21.0 * s, 23.0 * s, 11.5 * w);
+    // The metacarpal as far as it shows beside the palm, from a base that puts the thumb's MCP
+    // where the labelled hands have it: a median 1.52 FW below the line through the index and
+    // little MCPs and 0.77 FW out beyond the index MCP (the anatomical 45 mm metacarpal from the
+    // trapezium put it at 2.44 and 1.74 FW, about 1 FW further out and lower).
+    const std::array<double, 3> lens = {40.0 * s, 22.8 * s, (20.7 + kPad) * s - r[3]};
+    const Eigen::Vector3d cmc(-9.5 * s, 35.5 * s, 11.5 * w);
     const std::array<double, 2> bends = {prox_angle - meta_angle, rng.uniform(2.0, 12.0) * kDeg};
     const std::array<double, 3> heights = {r[1], r[2] + rng.uniform(0.0, 1.5) * s, r[3]};
     SynthFinger f = buildChain(cmc, meta_angle, lens, r, bends, heights);

@@ -402,10 +402,12 @@ namespace {
 // The foundation issue's synthetic set (200 frames, seed 11, both tables), end to end through the
 // CLI with verification off, as the README's command runs it. The target (99 % of MCPs and
 // PIPs within 0.5 FW) is NOT met and not claimed here: this guards the measured level against
-// regressions. Measured: MCP 89.8 %, PIP 94.9 % of 970 detected fingers (945 before fingertips
-// pressed against a neighbour were found); dark table MCP 91.2 %, PIP 95.0 %; light table MCP
-// 88.5 %, PIP 94.8 % (with the earlier chromaticity threshold, 0.055, the light table gave MCP
-// 80.8 %, PIP 86.3 %, and before the shadow test PIP 75.6 %: the floors catch both).
+// regressions. Measured: MCP 89.9 %, PIP 93.9 % of 980 detected fingers; dark table MCP 90.1 %,
+// PIP 93.1 %; light table MCP 89.7 %, PIP 94.6 %; the hand's side right on 195 of 196 hands. With
+// the earlier chromaticity threshold, 0.055, the light table gave MCP 80.8 %, PIP 86.3 %, and
+// before the shadow test PIP 75.6 %; before the thumb-end decision weighed the angles at the palm
+// centre twice, 4 of the 196 hands were taken for the other side (their thumbs lying close along
+// the index) and the dark table's PIPs fell to 90.8 %: the floors catch all three.
 TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
   test::TempFolder tmp;
   const auto synth = test::run(
@@ -429,6 +431,7 @@ TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
   }
   EXPECT_GE(share(j["per_kind"], "mcp"), 0.87);
   EXPECT_GE(share(j["per_kind"], "pip"), 0.92);
+  EXPECT_GE(j["handedness"]["share_correct"].get<double>(), 0.99);
   ASSERT_EQ(j["splits"]["table"].size(), 2u);
   for (const json& t : j["splits"]["table"]) {
     EXPECT_GE(t["per_kind"]["mcp"]["d"]["within_0_5fw"].get<double>(), 0.85) << t["value"];

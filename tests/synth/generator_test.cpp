@@ -215,6 +215,37 @@ TEST(SynthGenerator, JointsHaveTheProportionsOfTheLabelledHands) {
   }
 }
 
+// The thumb lies where the labelled thumbs of ../shared/data/11k_dorsal lie relative to the long
+// fingers' knuckles: measured from the line through the index and little MCPs, the thumb's MCP is
+// a median 1.52 FW below it (towards the wrist) and 0.77 FW out beyond the index MCP along it. The
+// earlier generator put it at 2.44 and 1.74 FW, about 1 FW further out and lower.
+TEST(SynthGenerator, ThumbLiesWhereTheLabelledThumbsLie) {
+  const SynthGenerator gen(options(5));
+  std::vector<double> below, out;
+  for (int i = 0; i < 24; ++i) {
+    const SynthView& v = gen.frame(i).truth.view;
+    auto px = [&](Finger f, JointKind k) { return v.keypoints[keypointIndex(f, k)]; };
+    const auto im = px(Finger::Index, JointKind::Mcp), lm = px(Finger::Little, JointKind::Mcp),
+               mt = px(Finger::Middle, JointKind::Tip), mm = px(Finger::Middle, JointKind::Mcp),
+               tm = px(Finger::Thumb, JointKind::Mcp);
+    if (im.visibility == 0 || lm.visibility == 0 || mt.visibility == 0 || mm.visibility == 0 ||
+        tm.visibility == 0)
+      continue;
+    const Eigen::Vector2d along = (lm.px - im.px).normalized();
+    Eigen::Vector2d up(-along.y(), along.x());
+    if (up.dot(mt.px - mm.px) < 0.0) up = -up;
+    below.push_back(-up.dot(tm.px - im.px) / v.finger_width_px);
+    out.push_back(-along.dot(tm.px - im.px) / v.finger_width_px);
+  }
+  ASSERT_GE(below.size(), 20u);
+  auto median = [](std::vector<double> x) {
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    return x[x.size() / 2];
+  };
+  EXPECT_NEAR(median(below), 1.52, 0.25);
+  EXPECT_NEAR(median(out), 0.77, 0.25);
+}
+
 TEST(SynthGenerator, BothTableColours) {
   for (TableChoice choice : {TableChoice::Dark, TableChoice::Light}) {
     SynthOptions o = options(31);
