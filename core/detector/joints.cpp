@@ -425,11 +425,13 @@ JointsResult placeJoints(const TipsGaps& tg, const HandFrame& frame, const cv::M
       if (cv::norm(tip - tip0) > 0.5f * tw) tip = tip0;
     }
     const float ip_prior = static_cast<float>(options.thumb_ip_fw) * fw;
-    // The IP lies on the band's axis, `ip` beyond the level of the tip, on its creases.
+    // The IP lies on the band's axis, `ip` beyond the level of the tip, on its creases, within
+    // 0.5 FW of the prior: the labelled thumbs put it 0.98 to 1.72 FW from the tip. Further out
+    // the edge of a nail seen from the side, crossing the axis, passes for a crease.
     const cv::Point2f axis_tip = bd.valid ? bd.tip + dot(tip - bd.tip, d) * d : tip;
     const float ip =
         sd > 0.f ? pipOnCreases(creaseProfile(grey, axis_tip, d, fw, ip_prior + 1.5f * fw),
-                                ip_prior, sd * fw, 0.f, ip_prior - 0.8f * fw, ip_prior + 0.8f * fw)
+                                ip_prior, sd * fw, 0.f, ip_prior - 0.5f * fw, ip_prior + 0.5f * fw)
                        .first
                  : ip_prior;
     const cv::Point2f ip_pos = axis_tip + ip * d;
