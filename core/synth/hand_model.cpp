@@ -185,10 +185,14 @@ HandModel sampleHand(Rng& rng, const HandOptions& o) {
   }
 
   // --- Thumb.
-  h.thumb_abduction_deg = rng.uniform(25.0, 60.0);
+  // The thumb swings at its MCP: on the labelled hands the MCP lies at the same place below the
+  // knuckles whether the thumb lies along the index or is spread wide (its median position varies
+  // by less than 0.35 FW between thumbs within 25 degrees of the middle finger and thumbs beyond
+  // 40), so the metacarpal keeps its direction and the proximal phalanx takes the abduction.
+  h.thumb_abduction_deg = rng.uniform(10.0, 56.0);
   {
     const double prox_angle = angle[0] - h.thumb_abduction_deg * kDeg;
-    const double meta_angle = prox_angle - rng.uniform(4.0, 10.0) * kDeg;
+    const double meta_angle = angle[0] - rng.uniform(45.0, 54.0) * kDeg;
     // Seen from above the thumb shows its depth, not its breadth: about 1.15 finger widths at the
     // IP, as on the labelled photos.
     const std::array<double, 4> r = {12.0 * w, 10.0 * w, 9.5 * w, 8.4 * w};

@@ -408,6 +408,37 @@ TEST(SynthGenerator, RendersA1024x768FrameQuickly) {
 namespace fj::core {
 namespace {
 
+// The thumb swings at its MCP, as on the labelled hands: there the MCP's median level below the
+// knuckle line (index to little MCP) differs by 0.34 FW between thumbs within 25 degrees of the
+// middle finger's direction and thumbs beyond 40. A thumb swinging with its metacarpal instead
+// (the earlier generator) moves its MCP about 1.1 FW up along the index as it closes.
+TEST(HandModel, ThumbSwingsAtItsMcp) {
+  const HandOptions ho;
+  std::vector<double> closed, open;
+  for (int i = 0; i < 300; ++i) {
+    Rng rng(123, static_cast<std::uint64_t>(i));
+    const HandModel h = sampleHand(rng, ho);
+    const Eigen::Vector2d im = h.fingers[1].joints[0].head<2>(), lm = h.fingers[4].joints[0].head<2>();
+    const Eigen::Vector2d middle =
+        (h.fingers[2].tip - h.fingers[2].joints[0]).head<2>().normalized();
+    const Eigen::Vector2d thumb = (h.fingers[0].tip - h.fingers[0].joints[1]).head<2>().normalized();
+    const Eigen::Vector2d along = (lm - im).normalized();
+    Eigen::Vector2d up(-along.y(), along.x());
+    if (up.dot(middle) < 0.0) up = -up;
+    const double level = up.dot(h.fingers[0].joints[1].head<2>() - im) / h.finger_width_mm;
+    const double angle = std::acos(std::clamp(thumb.dot(middle), -1.0, 1.0)) * 180.0 / CV_PI;
+    if (angle < 25.0) closed.push_back(level);
+    if (angle > 40.0) open.push_back(level);
+  }
+  ASSERT_GE(closed.size(), 30u);
+  ASSERT_GE(open.size(), 30u);
+  auto median = [](std::vector<double> x) {
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    return x[x.size() / 2];
+  };
+  EXPECT_LT(std::abs(median(closed) - median(open)), 0.5);
+}
+
 TEST(HandModel, ManyRandomHandsGiveFiniteHeightFields) {
   HandOptions ho;
   for (double touching : {0.0, 0.5, 1.0}) {
@@ -419,8 +450,8 @@ TEST(HandModel, ManyRandomHandsGiveFiniteHeightFields) {
       EXPECT_LE(hand.hand_length_mm, 205.0);
       EXPECT_GE(hand.finger_width_mm, 15.0);
       EXPECT_LE(hand.finger_width_mm, 19.0);
-      EXPECT_GE(hand.thumb_abduction_deg, 25.0);
-      EXPECT_LE(hand.thumb_abduction_deg, 60.0);
+      EXPECT_GE(hand.thumb_abduction_deg, 10.0);
+      EXPECT_LE(hand.thumb_abduction_deg, 56.0);
       Eigen::Vector2d lo, hi;
       handExtent(hand, 80.0, lo, hi);
       const HeightField f = buildHeightField(hand, lo, hi, 1.0);
