@@ -402,12 +402,13 @@ namespace {
 // The foundation issue's synthetic set (200 frames, seed 11, both tables), end to end through the
 // CLI with verification off, as the README's command runs it. The target (99 % of MCPs and
 // PIPs within 0.5 FW) is NOT met and not claimed here: this guards the measured level against
-// regressions. Measured: MCP 89.9 %, PIP 93.9 % of 980 detected fingers; dark table MCP 90.1 %,
-// PIP 93.1 %; light table MCP 89.7 %, PIP 94.6 %; the hand's side right on 195 of 196 hands. With
+// regressions. Measured: MCP 89.4 %, PIP 94.5 % of 985 detected fingers; dark table MCP 89.0 %,
+// PIP 93.8 %; light table MCP 89.8 %, PIP 95.2 %; the hand's side right on all 197 hands. With
 // the earlier chromaticity threshold, 0.055, the light table gave MCP 80.8 %, PIP 86.3 %, and
 // before the shadow test PIP 75.6 %; before the thumb-end decision weighed the angles at the palm
-// centre twice, 4 of the 196 hands were taken for the other side (their thumbs lying close along
-// the index) and the dark table's PIPs fell to 90.8 %: the floors catch all three.
+// centre twice, 4 of 196 hands with the thumb placed as the labels have it were taken for the
+// other side (their thumbs lying close along the index) and the dark table's PIPs fell to
+// 90.8 %: the floors catch all three.
 TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
   test::TempFolder tmp;
   const auto synth = test::run(
