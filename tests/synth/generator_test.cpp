@@ -24,6 +24,11 @@ SynthOptions options(std::uint64_t seed, cv::Size size = {640, 480}) {
   return o;
 }
 
+double medianOf(std::vector<double> x) {
+  std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+  return x[x.size() / 2];
+}
+
 bool isFingerPart(std::uint8_t p, int finger) {
   return part::fingerOf(p) == finger;
 }
@@ -238,12 +243,8 @@ TEST(SynthGenerator, ThumbLiesWhereTheLabelledThumbsLie) {
     out.push_back(-along.dot(tm.px - im.px) / v.finger_width_px);
   }
   ASSERT_GE(below.size(), 20u);
-  auto median = [](std::vector<double> x) {
-    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
-    return x[x.size() / 2];
-  };
-  EXPECT_NEAR(median(below), 1.52, 0.25);
-  EXPECT_NEAR(median(out), 0.77, 0.25);
+  EXPECT_NEAR(medianOf(below), 1.52, 0.25);
+  EXPECT_NEAR(medianOf(out), 0.77, 0.25);
 }
 
 TEST(SynthGenerator, BothTableColours) {
@@ -418,10 +419,12 @@ TEST(HandModel, ThumbSwingsAtItsMcp) {
   for (int i = 0; i < 300; ++i) {
     Rng rng(123, static_cast<std::uint64_t>(i));
     const HandModel h = sampleHand(rng, ho);
-    const Eigen::Vector2d im = h.fingers[1].joints[0].head<2>(), lm = h.fingers[4].joints[0].head<2>();
+    const Eigen::Vector2d im = h.fingers[1].joints[0].head<2>(),
+                          lm = h.fingers[4].joints[0].head<2>();
     const Eigen::Vector2d middle =
         (h.fingers[2].tip - h.fingers[2].joints[0]).head<2>().normalized();
-    const Eigen::Vector2d thumb = (h.fingers[0].tip - h.fingers[0].joints[1]).head<2>().normalized();
+    const Eigen::Vector2d thumb =
+        (h.fingers[0].tip - h.fingers[0].joints[1]).head<2>().normalized();
     const Eigen::Vector2d along = (lm - im).normalized();
     Eigen::Vector2d up(-along.y(), along.x());
     if (up.dot(middle) < 0.0) up = -up;
@@ -432,11 +435,7 @@ TEST(HandModel, ThumbSwingsAtItsMcp) {
   }
   ASSERT_GE(closed.size(), 30u);
   ASSERT_GE(open.size(), 30u);
-  auto median = [](std::vector<double> x) {
-    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
-    return x[x.size() / 2];
-  };
-  EXPECT_LT(std::abs(median(closed) - median(open)), 0.5);
+  EXPECT_LT(std::abs(medianOf(closed) - medianOf(open)), 0.5);
 }
 
 TEST(HandModel, ManyRandomHandsGiveFiniteHeightFields) {
