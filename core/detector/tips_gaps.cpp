@@ -177,8 +177,21 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
   };
   // The thumb is the end of a long protrusion: the web between it and the index lies deep below
   // the line joining their tips (a bump at the web has no such depth).
+  // Neighbouring tips need a gap between them: some outline point between their caps lies on the
+  // palm's side of the line joining them (the test findTipsAndGaps puts the chosen tips to). Two
+  // corners of one cap have none; without it here, such a choice ended the detection as
+  // gap_not_found instead of giving way to the next best.
+  auto hasGap = [&](int i, int j) {
+    const cv::Point2f a = cand[i].pos;
+    cv::Point2f nrm = perp(normalized(cand[j].pos - a));
+    if (dot(nrm, palm - 0.5f * (a + cand[j].pos)) < 0) nrm = -nrm;
+    for (int k = cand[i].last + 1; k < cand[j].first; ++k)
+      if (dot(contour[k] - a, nrm) > 0.f) return true;
+    return false;
+  };
   auto pair = [&](int i, int j, bool thumb) {
     if (cand[j].first <= cand[i].last) return 1e18;  // overlapping spans
+    if (!hasGap(i, j)) return 1e18;
     const double s = cv::norm(cand[i].pos - cand[j].pos) / fw;
     if (thumb)
       return 4.0 * std::max(0.0, 2.0 - s) + 3.0 * std::max(0.0, 1.2 - depth(i, j)) + skipped(i, j);
