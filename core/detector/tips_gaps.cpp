@@ -145,7 +145,8 @@ BayShape bayShape(const std::vector<cv::Point2f>& contour, int ka, int kb) {
 // programming, O(N^2) per thumb end for N candidates.
 std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
                                   const std::vector<TipCandidate>& cand, cv::Point2f palm, double R,
-                                  double fw, int thumb_end_only, double* cost_out) {
+                                  double fw, int thumb_end_only, double* cost_out,
+                                  bool require_gaps) {
   const int n = static_cast<int>(cand.size());
   auto rho = [&](int i) { return cv::norm(cand[i].pos - palm) / R; };
   // A long fingertip lies at least kMinLongTipRho palm radii from the palm centre (in the labels
@@ -175,12 +176,9 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
   auto depth = [&](int i, int j) {
     return bayShape(contour, cand[i].last, cand[j].first).depth / fw;
   };
-  // The thumb is the end of a long protrusion: the web between it and the index lies deep below
-  // the line joining their tips (a bump at the web has no such depth).
   // Neighbouring tips need a gap between them: some outline point between their caps lies on the
-  // palm's side of the line joining them (the test findTipsAndGaps puts the chosen tips to). Two
-  // corners of one cap have none; without it here, such a choice ended the detection as
-  // gap_not_found instead of giving way to the next best.
+  // palm's side of the line joining them. Two corners of one cap, or a finger ring's bumps, have
+  // none; such a choice must give way to the next best.
   auto hasGap = [&](int i, int j) {
     const cv::Point2f a = cand[i].pos;
     cv::Point2f nrm = perp(normalized(cand[j].pos - a));
@@ -189,9 +187,11 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
       if (dot(contour[k] - a, nrm) > 0.f) return true;
     return false;
   };
+  // The thumb is the end of a long protrusion: the web between it and the index lies deep below
+  // the line joining their tips (a bump at the web has no such depth).
   auto pair = [&](int i, int j, bool thumb) {
     if (cand[j].first <= cand[i].last) return 1e18;  // overlapping spans
-    if (!hasGap(i, j)) return 1e18;
+    if (require_gaps && !hasGap(i, j)) return 1e18;
     const double s = cv::norm(cand[i].pos - cand[j].pos) / fw;
     if (thumb)
       return 4.0 * std::max(0.0, 2.0 - s) + 3.0 * std::max(0.0, 1.2 - depth(i, j)) + skipped(i, j);
@@ -478,16 +478,20 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
     std::array<double, 4> gdepth{};
   };
   std::array<Choice, 2> choice;
-  bool gap_failed = false;
+  bool gap_failed = false;  // five tips would fit a hand but for a gap between two of them
   for (int end = 0; end < 2; ++end) {
     Choice& ch = choice[end];
     double cost = 0.0;
     const std::array<int, 5> pick = selectFiveTips(r.contour, tc, P, R, fw0, end, &cost);
-    if (pick[0] < 0) continue;
+    if (pick[0] < 0) {
+      gap_failed =
+          gap_failed || selectFiveTips(r.contour, tc, P, R, fw0, end, nullptr, false)[0] >= 0;
+      continue;
+    }
     for (int i : pick) ch.five.push_back(cands[i]);
-    // Gaps: the deepest edge point between neighbouring tips, measured from their chord.
-    bool gaps_ok = true;
-    for (int g = 0; g < 4 && gaps_ok; ++g) {
+    // Gaps: the deepest edge point between neighbouring tips, measured from their chord (on the
+    // palm's side of it: the choice requires that).
+    for (int g = 0; g < 4; ++g) {
       const cv::Point2f a = ch.five[g].pos, b = ch.five[g + 1].pos;
       cv::Point2f nrm = perp(normalized(b - a));
       if (dot(nrm, P - 0.5f * (a + b)) < 0) nrm = -nrm;
@@ -497,11 +501,6 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
         if (depth > best) best = depth, ch.gk[g] = k;
       }
       ch.gdepth[g] = best;
-      gaps_ok = best > 0.0;
-    }
-    if (!gaps_ok) {
-      gap_failed = true;
-      continue;
     }
     auto angleAt = [&](int i, int j) {
       const cv::Point2f u = normalized(ch.five[i].pos - P), v = normalized(ch.five[j].pos - P);

@@ -56,13 +56,15 @@ inline constexpr double kMinLongTipRho = 1.35;
 
 // Chooses the five tips among candidates sorted by contour span (see tips_gaps.cpp). Returns the
 // indices of the chosen candidates in contour order, or all -1 when no five of them fit a hand
-// (fewer than five non-overlapping candidates, or fewer than four far enough out for long fingers).
-// `thumb_end`: 0 the thumb is the first chosen (in contour order), 1 the last, -1 either; `cost`
-// receives the choice's cost (half turns) when not null.
+// (fewer than five non-overlapping candidates, fewer than four far enough out for long fingers, or,
+// with `require_gaps`, no choice with a gap between every two neighbours: an outline point between
+// their caps on the palm's side of the line joining them). `thumb_end`: 0 the thumb is the first
+// chosen (in contour order), 1 the last, -1 either; `cost` receives the choice's cost (half turns)
+// when not null.
 std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
                                   const std::vector<TipCandidate>& candidates, cv::Point2f palm,
                                   double palm_radius, double finger_width, int thumb_end = -1,
-                                  double* cost = nullptr);
+                                  double* cost = nullptr, bool require_gaps = true);
 
 // Depth of a concavity of the contour between indices ka < kb (below their chord) and its width
 // at half that depth, proc px.
