@@ -179,13 +179,18 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
   // Neighbouring tips need a gap between them: some outline point between their caps lies on the
   // palm's side of the line joining them. Two corners of one cap, or a finger ring's bumps, have
   // none; such a choice must give way to the next best.
+  // Memoised: the dynamic programme asks for the same pair at every level.
+  std::vector<signed char> gap_known(static_cast<std::size_t>(n * n), -1);
   auto hasGap = [&](int i, int j) {
+    signed char& known = gap_known[static_cast<std::size_t>(i * n + j)];
+    if (known >= 0) return known == 1;
     const cv::Point2f a = cand[i].pos;
     cv::Point2f nrm = perp(normalized(cand[j].pos - a));
     if (dot(nrm, palm - 0.5f * (a + cand[j].pos)) < 0) nrm = -nrm;
-    for (int k = cand[i].last + 1; k < cand[j].first; ++k)
-      if (dot(contour[k] - a, nrm) > 0.f) return true;
-    return false;
+    known = 0;
+    for (int k = cand[i].last + 1; k < cand[j].first && known == 0; ++k)
+      if (dot(contour[k] - a, nrm) > 0.f) known = 1;
+    return known == 1;
   };
   // The thumb is the end of a long protrusion: the web between it and the index lies deep below
   // the line joining their tips (a bump at the web has no such depth).
