@@ -30,8 +30,11 @@ Keypoint kp(cv::Point2f p, float c) {
 // Evidence of a knuckle's dorsal skin creases along a finger's centre line. The grey level
 // averaged across the middle of the finger shows each knuckle as a band of thin dark creases on a
 // broader darker patch of wrinkled skin: E(s) is the darkness at distance s from the tip against
-// its neighbours at both scales (0.12 and 0.35 finger widths), in units of its own robust spread
-// along the finger, or of a noise floor where that spread is smaller.
+// the darker of its two neighbours at both scales (0.12 and 0.35 finger widths), in units of its
+// own robust spread along the finger, or of a noise floor where that spread is smaller. A crease is
+// darker than the skin on both sides; against the neighbours' mean, a step (the edge of a bright
+// nail, a shadow's border) would count as half a crease of its height, and on the generated hands
+// such a nail edge drew the DIP term (and the PIP with it) towards the tip.
 struct CreaseProfile {
   static constexpr float step = 1.f;  // px between levels
   float from = 0.f;
@@ -77,7 +80,7 @@ CreaseProfile creaseProfile(const cv::Mat& grey, cv::Point2f tip, cv::Point2f di
   auto at = [&](int i) { return m[std::clamp(i, 0, n - 1)]; };
   std::vector<float> e(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
-    e[i] = 0.5f * (at(i - d1) + at(i + d1)) - at(i) + 0.5f * (at(i - d2) + at(i + d2)) - at(i);
+    e[i] = std::min(at(i - d1), at(i + d1)) - at(i) + std::min(at(i - d2), at(i + d2)) - at(i);
   p.e.resize(e.size());
   for (int i = 0; i < n; ++i) {
     float v = 0.f;

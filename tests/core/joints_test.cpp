@@ -257,6 +257,38 @@ TEST(Joints, PipIsNotDrawnOntoADeepDipCrease) {
   for (const auto& [finger, e] : pipErrorsWithALineAcross(-1.0)) EXPECT_LT(e, 0.4) << finger;
 }
 
+TEST(Joints, PipIsNotDrawnToTheEdgeOfABrightNail) {
+  // Each long finger with a bright nail, its proximal edge a step from bright to skin 0.8 FW from
+  // the tip, and no knuckle creases drawn. A step is no crease: it is darker than one side only. On
+  // the generated hands such an edge drew the DIP, and the PIP with it, towards the tip.
+  for (bool dark : {false, true}) {
+    SyntheticHandOptions o;
+    o.dark_table = dark;
+    o.creases = false;
+    auto h = drawSyntheticHand(o);
+    for (int f = 1; f < kFingerCount; ++f) {
+      const cv::Point2f d = normalized(h.pip[f] - h.tip[f]), q = perp(d);
+      const float fw = static_cast<float>(h.fw);
+      const cv::Point2f a = h.tip[f] + 0.2f * fw * d, b = h.tip[f] + 0.8f * fw * d;
+      const std::vector<cv::Point> nail = {
+          cv::Point(a - 0.3f * fw * q), cv::Point(a + 0.3f * fw * q), cv::Point(b + 0.3f * fw * q),
+          cv::Point(b - 0.3f * fw * q)};
+      const cv::Vec3b skin = h.image.at<cv::Vec3b>(cv::Point(b + 0.5f * fw * d));
+      cv::fillConvexPoly(h.image, nail,
+                         cv::Scalar(std::min(255, skin[0] * 3 / 2), std::min(255, skin[1] * 3 / 2),
+                                    std::min(255, skin[2] * 3 / 2)),
+                         cv::LINE_AA);
+    }
+    Detector det;
+    if (dark) det.setBackground(h.background);
+    const DetectionResult r = det.detect(h.image);
+    ASSERT_TRUE(r.hasJoints()) << (dark ? "dark" : "light");
+    for (int f = 1; f < kFingerCount; ++f)
+      EXPECT_LT(cv::norm(r.fingers[f].pip.pos - h.pip[f]) / h.fw, 0.25)
+          << (dark ? "dark" : "light") << " finger " << f;
+  }
+}
+
 TEST(Joints, FingerWidthFromTheBandsAcrossThePips) {
   // The middle finger's band width, where it is plausible against the current estimate.
   EXPECT_FLOAT_EQ(handFingerWidth({0.f, 19.f, 20.f, 18.5f, 16.f}, 21.f), 20.f);

@@ -402,13 +402,14 @@ namespace {
 // The foundation issue's synthetic set (200 frames, seed 11, both tables), end to end through the
 // CLI with verification off, as the README's command runs it. The target (99 % of MCPs and
 // PIPs within 0.5 FW) is NOT met and not claimed here: this guards the measured level against
-// regressions. Measured: MCP 89.4 %, PIP 94.5 % of 985 detected fingers; dark table MCP 89.0 %,
-// PIP 93.8 %; light table MCP 89.8 %, PIP 95.2 %; the hand's side right on all 197 hands. With
-// the earlier chromaticity threshold, 0.055, the light table gave MCP 80.8 %, PIP 86.3 %, and
-// before the shadow test PIP 75.6 %; before the thumb-end decision weighed the angles at the palm
-// centre twice, 4 of 196 hands with the thumb placed as the labels have it were taken for the
-// other side (their thumbs lying close along the index) and the dark table's PIPs fell to
-// 90.8 %: the floors catch all three.
+// regressions. Measured: MCP 92.9 %, PIP 96.9 % of 985 detected fingers; dark table MCP 92.9 %,
+// PIP 96.6 %; light table MCP 92.9 %, PIP 97.1 %; the hand's side right on all 197 hands. When the
+// crease evidence still took a step (a bright nail's edge) for half a crease, MCP 89.4 % and PIP
+// 94.5 %. With the earlier chromaticity threshold, 0.055, the light table gave MCP 80.8 %, PIP
+// 86.3 %, and before the shadow test PIP 75.6 %; before the thumb-end decision weighed the angles
+// at the palm centre twice, 4 of 196 hands with the thumb placed as the labels have it were taken
+// for the other side (their thumbs lying close along the index) and the dark table's PIPs fell to
+// 90.8 %: the floors catch all four.
 TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
   test::TempFolder tmp;
   const auto synth = test::run(
@@ -430,13 +431,13 @@ TEST(CliEval, SyntheticAccuracyDoesNotFallBelowItsMeasuredLevel) {
       EXPECT_GE(k["detected"].get<int>(), 960);
     }
   }
-  EXPECT_GE(share(j["per_kind"], "mcp"), 0.87);
-  EXPECT_GE(share(j["per_kind"], "pip"), 0.92);
+  EXPECT_GE(share(j["per_kind"], "mcp"), 0.91);
+  EXPECT_GE(share(j["per_kind"], "pip"), 0.95);
   EXPECT_GE(j["handedness"]["share_correct"].get<double>(), 0.99);
   ASSERT_EQ(j["splits"]["table"].size(), 2u);
   for (const json& t : j["splits"]["table"]) {
-    EXPECT_GE(t["per_kind"]["mcp"]["d"]["within_0_5fw"].get<double>(), 0.85) << t["value"];
-    EXPECT_GE(t["per_kind"]["pip"]["d"]["within_0_5fw"].get<double>(), 0.91) << t["value"];
+    EXPECT_GE(t["per_kind"]["mcp"]["d"]["within_0_5fw"].get<double>(), 0.91) << t["value"];
+    EXPECT_GE(t["per_kind"]["pip"]["d"]["within_0_5fw"].get<double>(), 0.95) << t["value"];
   }
 }
 
