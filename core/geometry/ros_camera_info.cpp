@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <map>
-#include <opencv2/calib3d.hpp>
 #include <optional>
 
 #include "detector/atomic_file.h"
@@ -479,32 +478,6 @@ PinholeCamera cameraFromRosCameraInfo(const RosCameraInfo& info, const std::stri
   cam.distortion = {d[0], d[1], d[2], d[3], d[4]};
   cam.check(subject);
   return cam;
-}
-
-std::pair<RosCameraInfo, RosCameraInfo> toRosCameraInfoPair(const StereoCalibration& calibration,
-                                                            const std::string& left_name,
-                                                            const std::string& right_name) {
-  cv::Mat R(3, 3, CV_64F), T(3, 1, CV_64F);
-  for (int r = 0; r < 3; ++r) {
-    T.at<double>(r) = calibration.T(r);
-    for (int c = 0; c < 3; ++c) R.at<double>(r, c) = calibration.R(r, c);
-  }
-  cv::Mat R1, R2, P1, P2, Q;
-  cv::stereoRectify(
-      cv::Mat(calibration.left.cameraMatrixCv()), cv::Mat(calibration.left.distCoeffsCv()),
-      cv::Mat(calibration.right.cameraMatrixCv()), cv::Mat(calibration.right.distCoeffsCv()),
-      calibration.left.image_size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0);
-  RosCameraInfo l = toRosCameraInfo(calibration.left, left_name);
-  RosCameraInfo r = toRosCameraInfo(calibration.right, right_name);
-  for (int i = 0; i < 9; ++i) {
-    l.rectification_matrix[i] = R1.at<double>(i / 3, i % 3);
-    r.rectification_matrix[i] = R2.at<double>(i / 3, i % 3);
-  }
-  for (int i = 0; i < 12; ++i) {
-    l.projection_matrix[i] = P1.at<double>(i / 4, i % 4);
-    r.projection_matrix[i] = P2.at<double>(i / 4, i % 4);
-  }
-  return {l, r};
 }
 
 }  // namespace fj::core

@@ -10,7 +10,8 @@
 //   rectification_matrix:     {rows: 3, cols: 3, data: [...]}  rotation into the rectified frame
 //   projection_matrix:        {rows: 3, cols: 4, data: [...]}  px, rectified camera; for the right
 //                                                   camera of a stereo pair P(0,3) = -fx' *
-//                                                   baseline (baseline in the unit of T: mm here)
+//                                                   baseline, the baseline in metres (ROS
+//                                                   measures lengths in metres, REP 103)
 // (the matrices are written as block mappings with `rows:`, `cols:` and a `data:` flow sequence.)
 //
 // Why a reader of our own: cv::FileStorage needs the "%YAML:1.0" header ROS files lack and does not
@@ -27,11 +28,9 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "geometry/pinhole_camera.h"
-#include "geometry/stereo_calibration.h"
 
 namespace fj::core {
 
@@ -65,11 +64,9 @@ RosCameraInfo toRosCameraInfo(const PinholeCamera& camera, const std::string& na
 // as PinholeCamera::check does; throws Error(InvalidCalibration, subject, ...).
 PinholeCamera cameraFromRosCameraInfo(const RosCameraInfo& info, const std::string& subject);
 
-// The two camera_info of a stereo pair, with rectification and projection matrices from
-// cv::stereoRectify (zero disparity at the principal points, alpha = 0), as the ROS stereo
-// pipeline expects. Translations are in mm (the unit of the calibration).
-std::pair<RosCameraInfo, RosCameraInfo> toRosCameraInfoPair(
-    const StereoCalibration& calibration, const std::string& left_name = "left",
-    const std::string& right_name = "right");
+// ROS camera_info measures the baseline in its projection matrices in metres (P(0,3) = -fx' * B
+// with B in m, as ROS's camera_calibration and stereo_image_proc have it); this project's
+// calibration is in mm.
+inline constexpr double kRosMetresPerMm = 1e-3;
 
 }  // namespace fj::core

@@ -41,6 +41,10 @@ Eigen::Matrix<double, 3, 4> projectionOf(const RosCameraInfo& info, const std::s
   return P;
 }
 
+// The baselines a camera_info pair may give: a table-top stereo camera's lies well within this
+// (the paper's Bumblebee2: 120 mm). Outside it the file's unit is wrong, most likely mm for m.
+constexpr double kRosMinBaselineMm = 1.0, kRosMaxBaselineMm = 2000.0;
+
 bool near(double a, double b, double tol) {
   return std::abs(a - b) <= tol * std::max({1.0, std::abs(a), std::abs(b)});
 }
@@ -58,8 +62,10 @@ std::pair<RosCameraInfo, RosCameraInfo> rectifiedRosCameraInfoPair(
     r.rectification_matrix[static_cast<std::size_t>(i)] = rect.R2(i / 3, i % 3);
   }
   for (int i = 0; i < 12; ++i) {
-    l.projection_matrix[static_cast<std::size_t>(i)] = rect.P1(i / 4, i % 4);
-    r.projection_matrix[static_cast<std::size_t>(i)] = rect.P2(i / 4, i % 4);
+    // The translation column (-fx' * baseline) in metres, as ROS has it.
+    const double unit = i % 4 == 3 ? kRosMetresPerMm : 1.0;
+    l.projection_matrix[static_cast<std::size_t>(i)] = unit * rect.P1(i / 4, i % 4);
+    r.projection_matrix[static_cast<std::size_t>(i)] = unit * rect.P2(i / 4, i % 4);
   }
   return {l, r};
 }
@@ -119,7 +125,17 @@ StereoCalibration stereoFromRosCameraInfo(const RosCameraInfo& left, const RosCa
     fail(right_subject, "projection_matrix",
          "principal column cx' = " + num(P2(0, 2)) + " differs from the left camera's " +
              num(P1(0, 2)) + ": columns of a vertical rectified pair must line up");
-  const Eigen::Vector3d t_rect(P2(0, 3) / P2(0, 0), P2(1, 3) / P2(1, 1), 0.0);
+  // The baseline in the projections is in metres (ROS's unit); the calibration's is mm.
+  const Eigen::Vector3d t_rect =
+      Eigen::Vector3d(P2(0, 3) / P2(0, 0), P2(1, 3) / P2(1, 1), 0.0) / kRosMetresPerMm;
+  const double baseline_mm = t_rect.norm();
+  if (baseline_mm < kRosMinBaselineMm || baseline_mm > kRosMaxBaselineMm)
+    fail(right_subject, "projection_matrix",
+         "baseline " + num(baseline_mm / 1000.0) +
+             " m (Tx / fx'): camera_info gives it in metres, and a stereo camera over a table "
+             "has one of " +
+             num(kRosMinBaselineMm / 1000.0) + " to " + num(kRosMaxBaselineMm / 1000.0) +
+             " m; a file with Tx in millimetres reads 1000 times too long");
   c.R = R2.transpose() * R1;
   c.T = R2.transpose() * t_rect;
   c.table_to_left = table_to_left;

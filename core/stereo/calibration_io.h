@@ -13,8 +13,8 @@
 namespace fj::core {
 
 // The two camera_info of the pair with the rectification the stereo pipeline uses
-// (StereoRectification: R1/R2 as rectification_matrix, P1/P2 as projection_matrix; translations
-// in mm, the unit of the calibration).
+// (StereoRectification: R1/R2 as rectification_matrix, P1/P2 as projection_matrix, their
+// translation column in metres as ROS has it: P2(0,3) = -fx' * baseline in m).
 std::pair<RosCameraInfo, RosCameraInfo> rectifiedRosCameraInfoPair(
     const StereoCalibration& calibration, const std::string& left_name = "left",
     const std::string& right_name = "right");
@@ -29,13 +29,14 @@ std::pair<std::filesystem::path, std::filesystem::path> saveRosCameraInfoPair(
 // The stereo calibration described by a pair of camera_info files: the intrinsics of each, and R
 // and T recovered from the rectification (R1, R2) and projection (P1, P2) matrices:
 // X_rect_left = R1 X_left, X_rect_right = R2 X_right = X_rect_left + (P2[0,3] / P2[0,0],
-// P2[1,3] / P2[1,1], 0), so R = R2^T R1 and T = R2^T (P2[0,3] / P2[0,0], P2[1,3] / P2[1,1], 0).
-// camera_info has no table or robot frame: they come from the arguments. Throws
-// Error(InvalidCalibration, subject, "<file>: key '...': why") when the two files do not describe
-// one rectified stereo pair: different image sizes, rectification matrices that are not
-// rotations, a left projection with a translation, projections that disagree in focal length or
-// (for a horizontal pair) principal row, a right projection without a baseline or with one along
-// both axes, a last row other than [0 0 1 0].
+// P2[1,3] / P2[1,1], 0), so R = R2^T R1 and T = R2^T (P2[0,3] / P2[0,0], P2[1,3] / P2[1,1], 0),
+// read in metres (ROS's unit) and returned in mm. camera_info has no table or robot frame: they
+// come from the arguments. Throws Error(InvalidCalibration, subject, "<file>: key '...': why")
+// when the two files do not describe one rectified stereo pair: different image sizes,
+// rectification matrices that are not rotations, a left projection with a translation,
+// projections that disagree in focal length or (for a horizontal pair) principal row, a right
+// projection without a baseline or with one along both axes, a baseline outside 1 mm to 2 m (a
+// file in mm reads 1000 times too long), a last row other than [0 0 1 0].
 StereoCalibration stereoFromRosCameraInfo(const RosCameraInfo& left, const RosCameraInfo& right,
                                           const std::string& left_subject,
                                           const std::string& right_subject,

@@ -105,20 +105,6 @@ TEST(RosCameraInfo, WriteReadRoundTripIsExact) {
   fs::remove(path);
 }
 
-TEST(RosCameraInfo, StereoPairHasRectifiedProjections) {
-  const PinholeCamera l = PinholeCamera::lookAt({1024, 768}, 1536, 1536, 511.5, 383.5, {},
-                                                {-60, 0, 600}, {-60, 0, 0}, {1, 0, 0});
-  const PinholeCamera r = PinholeCamera::lookAt({1024, 768}, 1536, 1536, 511.5, 383.5, {},
-                                                {60, 0, 600}, {60, 0, 0}, {1, 0, 0});
-  const StereoCalibration c = StereoCalibration::fromCameras(l, r, Eigen::Matrix4d::Identity());
-  const auto [li, ri] = toRosCameraInfoPair(c);
-  // P_right(0,3) = -fx' * baseline (mm) for a horizontal rig; the left one has no translation.
-  EXPECT_NEAR(li.projection_matrix[3], 0.0, 1e-9);
-  EXPECT_NEAR(ri.projection_matrix[3] / ri.projection_matrix[0], -120.0, 1e-6);
-  const RosCameraInfo back = parseRosCameraInfo(toRosYaml(ri), "right.yaml");
-  EXPECT_EQ(back.projection_matrix, ri.projection_matrix);
-}
-
 TEST(RosCameraInfo, RefusesEverythingElseNamingFileAndKey) {
   const std::string good = kRosFile;
   auto drop = [&](const std::string& line) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
@@ -55,18 +56,68 @@ TEST(CalibrationFiles, RoundTripThroughOpenCvYamlAndRosCameraInfo) {
   const RosCameraInfo li = loadRosCameraInfo(lp), ri = loadRosCameraInfo(rp);
   EXPECT_EQ(li.camera_name, "left");
   EXPECT_EQ(ri.camera_name, "right");
-  // The projection matrices are those the stereo pipeline rectifies with.
+  // The projection matrices are those the stereo pipeline rectifies with, their translation
+  // column in metres as ROS has it: P_right(0,3) = -fx' * baseline (m); the left one has none.
   const StereoRectification rect = StereoRectification::compute(c);
   for (int i = 0; i < 12; ++i) {
-    EXPECT_DOUBLE_EQ(li.projection_matrix[static_cast<std::size_t>(i)], rect.P1(i / 4, i % 4));
-    EXPECT_DOUBLE_EQ(ri.projection_matrix[static_cast<std::size_t>(i)], rect.P2(i / 4, i % 4));
+    const double unit = i % 4 == 3 ? 1e-3 : 1.0;
+    EXPECT_DOUBLE_EQ(li.projection_matrix[static_cast<std::size_t>(i)],
+                     unit * rect.P1(i / 4, i % 4));
+    EXPECT_DOUBLE_EQ(ri.projection_matrix[static_cast<std::size_t>(i)],
+                     unit * rect.P2(i / 4, i % 4));
   }
+  EXPECT_EQ(li.projection_matrix[3], 0.0);
+  EXPECT_NEAR(-ri.projection_matrix[3] / ri.projection_matrix[0], c.baselineMm() / 1000.0, 1e-9);
   const StereoCalibration ros = loadRosCameraInfoPair(lp, rp, c.table_to_left, c.table_to_robot);
   expectSameCalibration(c, ros, 1e-9);
   EXPECT_NEAR(ros.baselineMm(), c.baselineMm(), 1e-9);
   // ... and back to the YAML, which still reads.
   ros.save(dir / "again.yaml");
   expectSameCalibration(c, StereoCalibration::load(dir / "again.yaml"), 1e-9);
+}
+
+// A stereo pair as ROS's camera_calibration writes it (its baseline in metres: Tx = -fx' * 0.12),
+// read as the 120 mm rig it describes; the same pair with Tx in millimetres is refused, as it would
+// put the cameras 120 m apart.
+TEST(CalibrationFiles, ReadsRosPairsInMetresAndRefusesMillimetres) {
+  const std::string left_text = R"(image_width: 1024
+image_height: 768
+camera_name: narrow_stereo/left
+camera_matrix:
+  rows: 3
+  cols: 3
+  data: [1536.0, 0.0, 511.5, 0.0, 1536.0, 383.5, 0.0, 0.0, 1.0]
+distortion_model: plumb_bob
+distortion_coefficients:
+  rows: 1
+  cols: 5
+  data: [0.0, 0.0, 0.0, 0.0, 0.0]
+rectification_matrix:
+  rows: 3
+  cols: 3
+  data: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+projection_matrix:
+  rows: 3
+  cols: 4
+  data: [1536.0, 0.0, 511.5, 0.0, 0.0, 1536.0, 383.5, 0.0, 0.0, 0.0, 1.0, 0.0]
+)";
+  std::string right_text = std::regex_replace(left_text, std::regex("/left"), "/right");
+  right_text = std::regex_replace(right_text, std::regex("511.5, 0.0, 0.0, 1536.0"),
+                                  "511.5, -184.32, 0.0, 1536.0");  // -1536 * 0.12 m
+  const RosCameraInfo l = parseRosCameraInfo(left_text, "left.yaml");
+  const RosCameraInfo r = parseRosCameraInfo(right_text, "right.yaml");
+  const Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
+  const StereoCalibration c = stereoFromRosCameraInfo(l, r, "left.yaml", "right.yaml", I, I);
+  EXPECT_NEAR(c.baselineMm(), 120.0, 1e-9);
+  EXPECT_NEAR(c.T.x(), -120.0, 1e-9);  // the right camera 120 mm along +x of the left one
+
+  RosCameraInfo mm = r;
+  mm.projection_matrix[3] = -1536.0 * 120.0;
+  const std::string m =
+      errorOf([&] { stereoFromRosCameraInfo(l, mm, "left.yaml", "right.yaml", I, I); });
+  EXPECT_NE(m.find("right.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("metres"), std::string::npos) << m;
+  EXPECT_NE(m.find("120 m"), std::string::npos) << m;
 }
 
 TEST(CalibrationFiles, RefusesInconsistentRosPairs) {
