@@ -5,6 +5,7 @@ add_library(fj_cli_commands
   detect_command.cpp
   detect_stereo_command.cpp
   eval_command.cpp
+  import_ros_command.cpp
   synth_command.cpp
 )
 target_include_directories(fj_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -91,6 +91,17 @@ struct CalibrateArgs {
 };
 int runCalibrate(const CalibrateArgs& args, std::ostream& out, std::ostream& err);
 
+// `import-ros`: the stereo calibration of a rectified pair of ROS camera_info files (baseline in
+// metres, as ROS writes it) with the table frame (table_to_left, 4x4, mm: camera_info has none)
+// and optionally the robot frame, written as the calibration YAML.
+struct ImportRosArgs {
+  std::filesystem::path left, right;           // camera_info YAML of the left and right camera
+  std::filesystem::path table;                 // table_to_left 4x4 transform file
+  std::optional<std::filesystem::path> robot;  // table_to_robot 4x4 file (default identity)
+  std::filesystem::path out;
+};
+int runImportRos(const ImportRosArgs& args, std::ostream& out, std::ostream& err);
+
 // compare-labels A B: per-joint disagreement of two labels files (COCO, or the JSON of detect).
 struct CompareLabelsArgs {
   std::filesystem::path a, b;

@@ -94,6 +94,20 @@ int main(int argc, char** argv) {
                   "table_to_robot 4x4 transform file (hand-eye calibration; default identity)");
   cal->add_option("--report", cal_report, "Write the per-pair report as JSON");
 
+  fj::cli::ImportRosArgs import_ros;
+  std::string ir_robot;
+  auto* ir = app.add_subcommand(
+      "import-ros",
+      "Make a stereo calibration YAML from the ROS camera_info files of a rectified pair");
+  ir->add_option("--left", import_ros.left, "camera_info YAML of the left camera")->required();
+  ir->add_option("--right", import_ros.right, "camera_info YAML of the right camera")->required();
+  ir->add_option("--table", import_ros.table,
+                 "table_to_left 4x4 transform file, mm (camera_info has no table frame)")
+      ->required();
+  ir->add_option("--robot", ir_robot,
+                 "table_to_robot 4x4 transform file (hand-eye calibration; default identity)");
+  ir->add_option("--out", import_ros.out, "Output calibration YAML")->required();
+
   fj::cli::DetectStereoArgs stereo;
   std::string st_calibration, st_bg_left, st_bg_right, st_options, st_truth;
   auto* ds = app.add_subcommand(
@@ -152,6 +166,10 @@ int main(int argc, char** argv) {
     if (!cal_robot.empty()) calibrate.robot = cal_robot;
     if (!cal_report.empty()) calibrate.report_json = cal_report;
     return fj::cli::runCalibrate(calibrate, std::cout, std::cerr);
+  }
+  if (ir->parsed()) {
+    if (!ir_robot.empty()) import_ros.robot = ir_robot;
+    return fj::cli::runImportRos(import_ros, std::cout, std::cerr);
   }
   if (ds->parsed()) {
     auto opt = [](const std::string& v) {

@@ -124,6 +124,51 @@ TEST(CliStereo, DetectsJointsIn3dAndWritesTheDocumentedJson) {
   EXPECT_EQ(nlohmann::json::parse(all)["pairs"].size(), 2u);
 }
 
+// A rig calibrated elsewhere and kept as ROS camera_info files (baseline in metres) becomes the
+// calibration YAML detect-stereo and the GUI load, with the table and robot frames given beside it;
+// a right camera_info with its Tx in millimetres is refused, naming the file and the unit.
+TEST(CliStereo, ImportsARosCameraInfoPairWithItsTableFrame) {
+  const fs::path& set = dataset();
+  TempDir out;
+  const core::StereoCalibration truth = core::StereoCalibration::load(set / "calibration.yaml");
+  const auto [lp, rp] = core::saveRosCameraInfoPair(truth, out / "ros");
+  auto writeTransform = [](const fs::path& path, const Eigen::Matrix4d& m) {
+    std::ofstream f(path);
+    f.precision(17);
+    for (int r = 0; r < 4; ++r)
+      f << m(r, 0) << " " << m(r, 1) << " " << m(r, 2) << " " << m(r, 3) << "\n";
+  };
+  writeTransform(out / "table.txt", truth.table_to_left);
+  writeTransform(out / "robot.txt", truth.table_to_robot);
+  const RunResult r = run("import-ros --left " + q(lp) + " --right " + q(rp) + " --table " +
+                          q(out / "table.txt") + " --robot " + q(out / "robot.txt") + " --out " +
+                          q(out / "imported.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote"), std::string::npos) << r.output;
+  const core::StereoCalibration got = core::StereoCalibration::load(out / "imported.yaml");
+  EXPECT_NEAR(got.baselineMm(), truth.baselineMm(), 1e-6);
+  EXPECT_LT((got.R - truth.R).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((got.T - truth.T).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(got.left.fx, truth.left.fx, 1e-9);
+  EXPECT_LT((got.table_to_left - truth.table_to_left).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((got.table_to_robot - truth.table_to_robot).cwiseAbs().maxCoeff(), 1e-9);
+
+  core::RosCameraInfo mm = core::loadRosCameraInfo(rp);
+  mm.projection_matrix[3] *= 1000.0;
+  core::saveRosCameraInfo(out / "right_mm.yaml", mm);
+  const RunResult bad = run("import-ros --left " + q(lp) + " --right " + q(out / "right_mm.yaml") +
+                            " --table " + q(out / "table.txt") + " --out " + q(out / "bad.yaml"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("right_mm.yaml"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("metres"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(out / "bad.yaml"));
+
+  const RunResult no_table =
+      run("import-ros --left " + q(lp) + " --right " + q(rp) + " --out " + q(out / "x.yaml"));
+  EXPECT_EQ(no_table.exit_code, 2);
+  EXPECT_NE(no_table.output.find("--table"), std::string::npos) << no_table.output;
+}
+
 TEST(CliStereo, RefusesBadInputsWithAClearMessage) {
   const fs::path& set = dataset();
   TempDir out;
