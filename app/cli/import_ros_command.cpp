@@ -1,6 +1,6 @@
-// fingerjoint-cli import-ros: a stereo calibration from the two ROS camera_info files of a rectified
-// pair (as ROS's camera_calibration writes them), with the table and robot frames, the camera_info
-// files having none, as OpenCV YAML for detect-stereo and the GUI.
+// fingerjoint-cli import-ros: a stereo calibration from the two ROS camera_info files of a
+// rectified pair (as ROS's camera_calibration writes them), with the table and robot frames, the
+// camera_info files having none, as OpenCV YAML for detect-stereo and the GUI.
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
