@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <utility>
@@ -210,31 +211,17 @@ TEST(Joints, AdductedThumbKeepsItsMcpOnTheThumb) {
   }
 }
 
-// Spread fingers without knuckle creases, each crossed by one dark line at `fraction` of the way
-// from its tip to its webs' level (fraction < 0: at its DIP, by the anatomical DIP ratio); the PIPs
-// found on either table.
-std::vector<std::pair<std::string, double>> pipErrorsWithALineAcross(double fraction) {
-  const DetectorOptions defaults;
+// Spread fingers without knuckle creases, on either table, each long finger marked by `mark(h, f)`;
+// the PIPs' errors, FW, named by table and finger (a hand without joints fails the test).
+std::vector<std::pair<std::string, double>> pipErrorsWithMarks(
+    const std::function<void(test::SyntheticHand&, int)>& mark) {
   std::vector<std::pair<std::string, double>> errors;
   for (bool dark : {false, true}) {
     SyntheticHandOptions o;
     o.creases = false;
     o.dark_table = dark;
     auto h = drawSyntheticHand(o);
-    for (int f = 1; f < kFingerCount; ++f) {
-      const cv::Point2f d = normalized(h.mcp[f] - h.tip[f]), q = perp(d);
-      const cv::Point2f web = f == 1   ? h.gap[1]
-                              : f == 4 ? h.gap[3]
-                                       : 0.5f * (h.gap[f - 1] + h.gap[f]);
-      const float dip = static_cast<float>(defaults.joints.dip_of_pip[f - 1]);
-      const cv::Point2f c =
-          fraction < 0.0 ? h.tip[f] + dip * (h.pip[f] - h.tip[f])
-                         : h.tip[f] + static_cast<float>(fraction) * dot(web - h.tip[f], d) * d;
-      const float half = 0.45f * static_cast<float>(h.fw);
-      const cv::Vec3b skin = h.image.at<cv::Vec3b>(cv::Point(c));
-      cv::line(h.image, c - half * q, c + half * q,
-               cv::Scalar(0.6 * skin[0], 0.6 * skin[1], 0.6 * skin[2]), 2, cv::LINE_AA);
-    }
+    for (int f = 1; f < kFingerCount; ++f) mark(h, f);
     Detector det;
     if (dark) det.setBackground(h.background);
     const DetectionResult r = det.detect(h.image);
@@ -245,6 +232,26 @@ std::vector<std::pair<std::string, double>> pipErrorsWithALineAcross(double frac
                           cv::norm(r.fingers[f].pip.pos - h.pip[f]) / h.fw);
   }
   return errors;
+}
+
+// Each long finger crossed by one dark line at `fraction` of the way from its tip to its webs'
+// level (fraction < 0: at its DIP, by the anatomical DIP ratio).
+std::vector<std::pair<std::string, double>> pipErrorsWithALineAcross(double fraction) {
+  const DetectorOptions defaults;
+  return pipErrorsWithMarks([&](test::SyntheticHand& h, int f) {
+    const cv::Point2f d = normalized(h.mcp[f] - h.tip[f]), q = perp(d);
+    const cv::Point2f web = f == 1   ? h.gap[1]
+                            : f == 4 ? h.gap[3]
+                                     : 0.5f * (h.gap[f - 1] + h.gap[f]);
+    const float dip = static_cast<float>(defaults.joints.dip_of_pip[f - 1]);
+    const cv::Point2f c =
+        fraction < 0.0 ? h.tip[f] + dip * (h.pip[f] - h.tip[f])
+                       : h.tip[f] + static_cast<float>(fraction) * dot(web - h.tip[f], d) * d;
+    const float half = 0.45f * static_cast<float>(h.fw);
+    const cv::Vec3b skin = h.image.at<cv::Vec3b>(cv::Point(c));
+    cv::line(h.image, c - half * q, c + half * q,
+             cv::Scalar(0.6 * skin[0], 0.6 * skin[1], 0.6 * skin[2]), 2, cv::LINE_AA);
+  });
 }
 
 TEST(Joints, PipIsNotDrawnOntoTheDarkLineOfTheWeb) {
@@ -259,34 +266,23 @@ TEST(Joints, PipIsNotDrawnOntoADeepDipCrease) {
 
 TEST(Joints, PipIsNotDrawnToTheEdgeOfABrightNail) {
   // Each long finger with a bright nail, its proximal edge a step from bright to skin 0.8 FW from
-  // the tip, and no knuckle creases drawn. A step is no crease: it is darker than one side only. On
-  // the generated hands such an edge drew the DIP, and the PIP with it, towards the tip.
-  for (bool dark : {false, true}) {
-    SyntheticHandOptions o;
-    o.dark_table = dark;
-    o.creases = false;
-    auto h = drawSyntheticHand(o);
-    for (int f = 1; f < kFingerCount; ++f) {
-      const cv::Point2f d = normalized(h.pip[f] - h.tip[f]), q = perp(d);
-      const float fw = static_cast<float>(h.fw);
-      const cv::Point2f a = h.tip[f] + 0.2f * fw * d, b = h.tip[f] + 0.8f * fw * d;
-      const std::vector<cv::Point> nail = {
-          cv::Point(a - 0.3f * fw * q), cv::Point(a + 0.3f * fw * q), cv::Point(b + 0.3f * fw * q),
-          cv::Point(b - 0.3f * fw * q)};
-      const cv::Vec3b skin = h.image.at<cv::Vec3b>(cv::Point(b + 0.5f * fw * d));
-      cv::fillConvexPoly(h.image, nail,
-                         cv::Scalar(std::min(255, skin[0] * 3 / 2), std::min(255, skin[1] * 3 / 2),
-                                    std::min(255, skin[2] * 3 / 2)),
-                         cv::LINE_AA);
-    }
-    Detector det;
-    if (dark) det.setBackground(h.background);
-    const DetectionResult r = det.detect(h.image);
-    ASSERT_TRUE(r.hasJoints()) << (dark ? "dark" : "light");
-    for (int f = 1; f < kFingerCount; ++f)
-      EXPECT_LT(cv::norm(r.fingers[f].pip.pos - h.pip[f]) / h.fw, 0.25)
-          << (dark ? "dark" : "light") << " finger " << f;
-  }
+  // the tip. A step is no crease: it is darker than one side only. On the generated hands such an
+  // edge drew the DIP, and the PIP with it, towards the tip.
+  const auto errors = pipErrorsWithMarks([](test::SyntheticHand& h, int f) {
+    const cv::Point2f d = normalized(h.pip[f] - h.tip[f]), q = perp(d);
+    const float fw = static_cast<float>(h.fw);
+    const cv::Point2f a = h.tip[f] + 0.2f * fw * d, b = h.tip[f] + 0.8f * fw * d;
+    const std::vector<cv::Point> nail = {cv::Point(a - 0.3f * fw * q), cv::Point(a + 0.3f * fw * q),
+                                         cv::Point(b + 0.3f * fw * q),
+                                         cv::Point(b - 0.3f * fw * q)};
+    const cv::Vec3b skin = h.image.at<cv::Vec3b>(cv::Point(b + 0.5f * fw * d));
+    cv::fillConvexPoly(h.image, nail,
+                       cv::Scalar(std::min(255, skin[0] * 3 / 2), std::min(255, skin[1] * 3 / 2),
+                                  std::min(255, skin[2] * 3 / 2)),
+                       cv::LINE_AA);
+  });
+  ASSERT_EQ(errors.size(), 8u);
+  for (const auto& [finger, e] : errors) EXPECT_LT(e, 0.25) << finger;
 }
 
 TEST(Joints, FingerWidthFromTheBandsAcrossThePips) {
