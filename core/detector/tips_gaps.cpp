@@ -163,13 +163,16 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
     if (cand[m].first != cand[m].last) return 0.0;
     return cand[m].turn / CV_PI * std::clamp((rho(m) - 1.2) / 0.6, 0.0, 1.0);
   };
+  // Within 0.85 FW of a chosen tip, and no further out from the palm, a candidate is that tip's
+  // second corner.
+  auto cornerOf = [&](int m, int i) {
+    return cv::norm(cand[m].pos - cand[i].pos) / fw <= 0.85 && rho(m) <= rho(i);
+  };
   auto skipped = [&](int i, int j) {  // candidates strictly between chosen i and j
     double c = 0.0;
     for (int m = 0; m < n; ++m) {
       if (cand[m].first <= cand[i].last || cand[m].last >= cand[j].first) continue;
-      const double d =
-          std::min(cv::norm(cand[m].pos - cand[i].pos), cv::norm(cand[m].pos - cand[j].pos)) / fw;
-      if (d > 0.85) c += leftOut(m);
+      if (!cornerOf(m, i) && !cornerOf(m, j)) c += leftOut(m);
     }
     return c;
   };
@@ -205,7 +208,9 @@ std::array<int, 5> selectFiveTips(const std::vector<cv::Point2f>& contour,
   auto outsideCost = [&](int i, bool before) {  // candidates beyond a chosen end
     double c = 0.0;
     for (int m = 0; m < n; ++m)
-      if (before ? cand[m].last < cand[i].first : cand[m].first > cand[i].last) c += leftOut(m);
+      if ((before ? cand[m].last < cand[i].first : cand[m].first > cand[i].last) &&
+          !cornerOf(m, i))
+        c += leftOut(m);
     return c;
   };
   double best_cost = 1e17;

@@ -1,6 +1,7 @@
 // Stage 3: fingertips, gaps, the thumb and the handedness on constructed hands.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -125,6 +126,42 @@ TEST(TipsGaps, SelectionLeavesOutABumpAtTheThumbsWeb) {
   const std::array<int, 5> pick =
       selectFiveTips(tg.contour, cands, t.frame.palm_centre, t.frame.palm_radius, h.fw);
   for (int i : pick) EXPECT_NE(cands[i].first, web);
+}
+
+TEST(TipsGaps, ASecondCornerBeyondAnEndTipCostsNothing) {
+  // A cap's second corner (0.7 FW down the little finger's outer side, nearer the palm) beyond the
+  // chosen little fingertip is explained by it, as one between two chosen tips is: the choice and
+  // its cost stay. When it cost as a missed fingertip, a spread hand whose little finger showed two
+  // corners was better explained without its thumb, each finger taken for its neighbour (a white
+  // table photo, Hand_0000230).
+  const auto h = drawSyntheticHand();
+  const DetectionTrace t = traceOf(h);
+  const TipsGaps& tg = t.tips_gaps;
+  ASSERT_TRUE(tg.valid);
+  std::vector<TipCandidate> cands;
+  for (int f = 0; f < kFingerCount; ++f) {
+    const int k = tg.tip_at[f];
+    cands.push_back({tg.contour[k], CV_PI, k, k, 0.0});
+  }
+  const int step = tg.tip_at[4] > tg.tip_at[0] ? 1 : -1;  // along the contour past the little tip
+  int corner = tg.tip_at[4];
+  while (cv::norm(tg.contour[corner] - tg.tips[4]) < 0.7 * h.fw) corner += step;
+  ASSERT_LE(cv::norm(tg.contour[corner] - t.frame.palm_centre),
+            cv::norm(tg.tips[4] - t.frame.palm_centre));
+  auto byContour = [](const TipCandidate& a, const TipCandidate& b) { return a.first < b.first; };
+  std::sort(cands.begin(), cands.end(), byContour);
+  double cost_five = 0.0, cost_six = 0.0;
+  const std::array<int, 5> five = selectFiveTips(tg.contour, cands, t.frame.palm_centre,
+                                                 t.frame.palm_radius, h.fw, -1, &cost_five);
+  std::vector<TipCandidate> six = cands;
+  six.push_back({tg.contour[corner], 0.9 * CV_PI, corner, corner, 0.0});
+  std::sort(six.begin(), six.end(), byContour);
+  const std::array<int, 5> pick = selectFiveTips(tg.contour, six, t.frame.palm_centre,
+                                                 t.frame.palm_radius, h.fw, -1, &cost_six);
+  ASSERT_GE(five[0], 0);
+  ASSERT_GE(pick[0], 0);
+  for (int j = 0; j < 5; ++j) EXPECT_EQ(six[pick[j]].first, cands[five[j]].first) << j;
+  EXPECT_NEAR(cost_six, cost_five, 1e-9);
 }
 
 TEST(TipsGaps, BayShapeTellsAUFromAV) {
