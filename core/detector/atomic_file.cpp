@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -131,6 +132,65 @@ void checkNestingDepth(std::string_view text, ErrorCode code, const std::string&
   }
 }
 
+void checkIntegerRange(std::string_view text, ErrorCode code, const std::string& subject) {
+  auto opens = [](char c) {
+    return c == ' ' || c == '\t' || c == ':' || c == ',' || c == '[' || c == '{' || c == '\n' ||
+           c == '\r';
+  };
+  auto closes = [](char c) {
+    return c == ' ' || c == '\t' || c == ',' || c == ']' || c == '}' || c == '\n' || c == '\r' ||
+           c == '#';
+  };
+  int line = 1;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      comment = false;
+      if (quote == '\'') quote = 0;  // a single-quoted scalar does not run over lines here
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == '\\' && quote == '"')
+        ++i;
+      else if (c == quote)
+        quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      quote = c;
+      continue;
+    }
+    if (c == '#' && (i == 0 || opens(text[i - 1]))) {
+      comment = true;
+      continue;
+    }
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+')) continue;
+    if (i > 0 && !opens(text[i - 1])) continue;
+    std::size_t j = i + ((c == '-' || c == '+') ? 1 : 0);
+    const std::size_t digits = j;
+    while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+    if (j == digits || (j < text.size() && !closes(text[j]))) {
+      i = j > i ? j - 1 : i;
+      continue;
+    }
+    const std::string_view token = text.substr(i, j - i);
+    const std::string_view magnitude = text.substr(digits, j - digits);
+    const std::size_t lead = std::min(magnitude.find_first_not_of('0'), magnitude.size());
+    const std::string_view significant = magnitude.substr(lead);
+    const std::string_view limit = c == '-' ? "2147483648" : "2147483647";
+    if (significant.size() > limit.size() ||
+        (significant.size() == limit.size() && significant > limit))
+      throw Error(code, subject,
+                  "line " + std::to_string(line) + ": the integer " + std::string(token) +
+                      " does not fit in 32 bits (it would be read wrapped)");
+    i = j - 1;
+  }
+}
+
 std::string preparedYaml(std::string text, ErrorCode code, const std::string& subject) {
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   int line = 1;
@@ -140,14 +200,15 @@ std::string preparedYaml(std::string text, ErrorCode code, const std::string& su
       ++line;
       indent = true;
     } else if (indent && c == '\t') {
-      throw Error(code, subject,
-                  "line " + std::to_string(line) +
-                      ": a tab in the indentation (YAML indents with spaces)");
+      throw Error(
+          code, subject,
+          "line " + std::to_string(line) + ": a tab in the indentation (YAML indents with spaces)");
     } else if (c != ' ') {
       indent = false;
     }
   }
   checkNestingDepth(text, code, subject);
+  checkIntegerRange(text, code, subject);
   return text;
 }
 

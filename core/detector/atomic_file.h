@@ -27,9 +27,14 @@ std::string readFile(const std::filesystem::path& path);
 void checkNestingDepth(std::string_view text, ErrorCode code, const std::string& subject,
                        int max_depth = 100);
 
+// Refuses an integer literal (plain digits with an optional sign, outside quotes and comments)
+// beyond the 32 bits OpenCV's YAML and JSON readers keep, with Error(code) naming `subject`, the
+// line and the number: they wrap it silently (an image width of 4294968320 reads as 1024).
+void checkIntegerRange(std::string_view text, ErrorCode code, const std::string& subject);
+
 // YAML text ready for OpenCV's reader: a UTF-8 byte-order mark removed, a tab in a line's
 // indentation refused with its line number (YAML indents with spaces; OpenCV's own message does
-// not say where), brackets checked as checkNestingDepth does.
+// not say where), brackets checked as checkNestingDepth does, integers as checkIntegerRange does.
 std::string preparedYaml(std::string text, ErrorCode code, const std::string& subject);
 
 }  // namespace fj::core

@@ -217,6 +217,7 @@ Eigen::Matrix4d loadRigidTransform(const std::filesystem::path& path) {
                        text.find("!!opencv-matrix") != std::string::npos ||
                        (first != std::string::npos && text[first] == '{');
   if (storage) {
+    checkIntegerRange(text, ErrorCode::InvalidCalibration, subject);
     cv::FileStorage fs;
     try {
       fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);

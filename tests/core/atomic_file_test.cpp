@@ -76,17 +76,16 @@ TEST_F(AtomicFile, RefusesToReplaceAPipeOrAFolder) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   EXPECT_NE(errorOf([&] { writeFileAtomically(fifo, "x"); }).find("not a regular file"),
             std::string::npos);
-  EXPECT_TRUE(fs::is_fifo(fs::status(fifo)));  // still the pipe
+  EXPECT_TRUE(fs::is_fifo(fs::status(fifo)));              // still the pipe
   fs::create_symlink("pipe.json", dir_ / "to_pipe.json");  // also through a link (/dev/stdout)
-  EXPECT_NE(errorOf([&] { writeFileAtomically(dir_ / "to_pipe.json", "x"); })
-                .find("not a regular file"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { writeFileAtomically(dir_ / "to_pipe.json", "x"); }).find("not a regular file"),
+      std::string::npos);
   EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir_ / "to_pipe.json")));
   fs::create_directories(dir_ / "folder");
   EXPECT_NE(errorOf([&] { writeFileAtomically(dir_ / "folder", "x"); }).find("is a folder"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { writeFileAtomically("", "x"); }).find("no file name"),
-            std::string::npos);
+  EXPECT_NE(errorOf([&] { writeFileAtomically("", "x"); }).find("no file name"), std::string::npos);
 }
 
 TEST_F(AtomicFile, ReadsOnlyRegularFiles) {
@@ -94,8 +93,7 @@ TEST_F(AtomicFile, ReadsOnlyRegularFiles) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   // A pipe with no writer would block the reader for ever; it is refused at once.
   EXPECT_NE(errorOf([&] { readFile(fifo); }).find("not a regular file"), std::string::npos);
-  EXPECT_NE(errorOf([&] { readFile("/dev/zero"); }).find("not a regular file"),
-            std::string::npos);
+  EXPECT_NE(errorOf([&] { readFile("/dev/zero"); }).find("not a regular file"), std::string::npos);
   writeFileAtomically(dir_ / "a.txt", "abc");
   EXPECT_EQ(readFile(dir_ / "a.txt"), "abc");
 }
@@ -115,6 +113,34 @@ TEST(NestingDepth, DeepBracketsAreRefusedBeforeParsing) {
   // Brackets inside strings (file names, notes) do not count.
   EXPECT_NO_THROW(checkNestingDepth("{\"note\": \"" + std::string(300, '[') + "\\\"\"}",
                                     ErrorCode::InvalidLabels, "notes.json"));
+}
+
+TEST(IntegerRange, IntegersBeyond32BitsAreRefusedWithTheirLine) {
+  // OpenCV's reader keeps 32 bits and wraps the rest: 4294968320 (2^32 + 1024) reads as 1024.
+  auto refusal = [](const std::string& text) -> std::string {
+    try {
+      checkIntegerRange(text, ErrorCode::InvalidCalibration, "calib.yaml");
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::InvalidCalibration);
+      return e.what();
+    }
+    return "";
+  };
+  const std::string m =
+      refusal("%YAML:1.0\n---\nformat_version: 1\nleft_image_width: 4294968320\n");
+  EXPECT_NE(m.find("calib.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("line 4"), std::string::npos) << m;
+  EXPECT_NE(m.find("4294968320"), std::string::npos) << m;
+  EXPECT_NE(refusal("a: 2147483648\n"), "");
+  EXPECT_NE(refusal("a: -2147483649\n"), "");
+  EXPECT_NE(refusal("data: [ 1, 99999999999, 2 ]\n"), "");
+  EXPECT_NE(refusal("{\"rows\": 4, \"cols\": 12345678901}"), "");
+  // The 32-bit range itself, reals, quoted text, comments, dates and list dashes pass.
+  EXPECT_EQ(refusal("a: 2147483647\nb: -2147483648\nc: +0000000000012\n"), "");
+  EXPECT_EQ(refusal("a: 4294968320.\nb: 1e12\nc: 12345678901.5\n"), "");
+  EXPECT_EQ(refusal("name: \"12345678901\"\nother: '99999999999'\n"), "");
+  EXPECT_EQ(refusal("a: 1 # 99999999999\n# 99999999999\n"), "");
+  EXPECT_EQ(refusal("date: 2026-12-15\nlist:\n  - 5\n  - -7\n"), "");
 }
 
 }  // namespace

@@ -189,6 +189,9 @@ TEST(CalibrationFiles, RefusesBadCalibrationYamlNamingTheKey) {
             std::string::npos);
   EXPECT_NE(broken("format_version: 1", "format_version: 7").find("format_version"),
             std::string::npos);
+  // 2^32 + 640: OpenCV's reader would keep the low 32 bits, a plausible 640.
+  EXPECT_NE(broken("left_image_width: 640", "left_image_width: 4294967936").find("32 bits"),
+            std::string::npos);
   writeFileAtomically(dir / "empty.yaml", "");
   EXPECT_NE(errorOf([&] { StereoCalibration::load(dir / "empty.yaml"); }).find("empty"),
             std::string::npos);
