@@ -108,21 +108,31 @@ TEST(TipsGaps, AMissingFingerIsTooFewFingertips) {
   EXPECT_EQ(*t.tips_gaps.reason, Reason::TooFewFingertips);
 }
 
+bool byContour(const TipCandidate& a, const TipCandidate& b) {
+  return a.first < b.first;
+}
+
+// The five chosen caps of a detection as candidates of a half turn each, in contour order.
+std::vector<TipCandidate> trueCaps(const TipsGaps& tg) {
+  std::vector<TipCandidate> cands;
+  for (int f = 0; f < kFingerCount; ++f) {
+    const int k = tg.tip_at[f];
+    cands.push_back({tg.contour[k], CV_PI, k, k, 0.0});
+  }
+  std::sort(cands.begin(), cands.end(), byContour);
+  return cands;
+}
+
 TEST(TipsGaps, SelectionLeavesOutABumpAtTheThumbsWeb) {
   // The five true caps plus a bump on the thumb-index web: the hand model keeps the true five.
   const auto h = drawSyntheticHand();
   const DetectionTrace t = traceOf(h);
   const TipsGaps& tg = t.tips_gaps;
   ASSERT_TRUE(tg.valid);
-  std::vector<TipCandidate> cands;
-  for (int f = 0; f < kFingerCount; ++f) {
-    const int k = tg.tip_at[f];
-    cands.push_back({tg.contour[k], CV_PI, k, k, 0.0});
-  }
+  std::vector<TipCandidate> cands = trueCaps(tg);
   const int web = tg.gap_at[0];
   cands.push_back({tg.contour[web], 0.6 * CV_PI, web, web, 0.0});
-  std::sort(cands.begin(), cands.end(),
-            [](const TipCandidate& a, const TipCandidate& b) { return a.first < b.first; });
+  std::sort(cands.begin(), cands.end(), byContour);
   const std::array<int, 5> pick =
       selectFiveTips(tg.contour, cands, t.frame.palm_centre, t.frame.palm_radius, h.fw);
   for (int i : pick) EXPECT_NE(cands[i].first, web);
@@ -138,18 +148,12 @@ TEST(TipsGaps, ASecondCornerBeyondAnEndTipCostsNothing) {
   const DetectionTrace t = traceOf(h);
   const TipsGaps& tg = t.tips_gaps;
   ASSERT_TRUE(tg.valid);
-  std::vector<TipCandidate> cands;
-  for (int f = 0; f < kFingerCount; ++f) {
-    const int k = tg.tip_at[f];
-    cands.push_back({tg.contour[k], CV_PI, k, k, 0.0});
-  }
+  const std::vector<TipCandidate> cands = trueCaps(tg);
   const int step = tg.tip_at[4] > tg.tip_at[0] ? 1 : -1;  // along the contour past the little tip
   int corner = tg.tip_at[4];
   while (cv::norm(tg.contour[corner] - tg.tips[4]) < 0.7 * h.fw) corner += step;
   ASSERT_LE(cv::norm(tg.contour[corner] - t.frame.palm_centre),
             cv::norm(tg.tips[4] - t.frame.palm_centre));
-  auto byContour = [](const TipCandidate& a, const TipCandidate& b) { return a.first < b.first; };
-  std::sort(cands.begin(), cands.end(), byContour);
   double cost_five = 0.0, cost_six = 0.0;
   const std::array<int, 5> five = selectFiveTips(tg.contour, cands, t.frame.palm_centre,
                                                  t.frame.palm_radius, h.fw, -1, &cost_five);
