@@ -96,6 +96,8 @@ DetectionPanel::DetectionPanel(QWidget* parent) : QWidget(parent) {
   for (int f = 0; f < core::kFingerCount; ++f)
     for (int k = 0; k < 4; ++k)
       for (int c = 0; c < 5; ++c) table_->setItem(f * 4 + k, c, new QTableWidgetItem);
+  // The thumb has no DIP (its IP is in the PIP's row): its row stays hidden.
+  table_->setRowHidden(core::idx(core::Finger::Thumb) * 4 + 1, true);
   layout->addWidget(table_, 1);
   connect(expected_, &QComboBox::currentIndexChanged, this, &DetectionPanel::expectedHandChanged);
   retranslate();

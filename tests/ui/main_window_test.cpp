@@ -12,6 +12,7 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QSettings>
+#include <QTableWidget>
 
 #include "detection_panel.h"
 #include "labelling/labelling_widget.h"
@@ -53,6 +54,22 @@ class MainWindowTest : public QObject {
     QVERIFY2(detected, "no detection from the demo within 60 s");
     QVERIFY(!w.liveView()->image().isNull());
     QVERIFY(w.controller().last().detection_fps > 0.0);
+
+    // The joint table lists the 19 joints a hand has: no thumb DIP row shows.
+    const auto* panel = w.findChild<ui::DetectionPanel*>();
+    QVERIFY(panel);
+    const auto* table = panel->findChild<QTableWidget*>();
+    QVERIFY(table);
+    int shown = 0;
+    for (int r = 0; r < table->rowCount(); ++r) {
+      if (table->isRowHidden(r)) continue;
+      ++shown;
+      QVERIFY2(!table->item(r, 0)->text().contains(QStringLiteral("DIP")) ||
+                   !table->item(r, 0)->text().startsWith(QStringLiteral("Thumb")),
+               qPrintable(table->item(r, 0)->text()));
+    }
+    QCOMPARE(shown, 19);
+    QVERIFY(!table->item(2, 1)->text().isEmpty());  // the thumb's IP has its position
 
     // Layers toggle through their actions.
     QAction* joints = findAction(&w, QStringLiteral("Joints"));
