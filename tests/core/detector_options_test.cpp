@@ -63,8 +63,11 @@ TEST(DetectorOptions, ValuesAreCheckedAsWritten) {
   EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 1e30\n")
                 .find("whole number in [1, 15], is 1e+30"),
             std::string::npos);
-  // (OpenCV reads an integer beyond 32 bits wrapped round; it is still refused.)
-  EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 5000000000\n").find("whole number"),
+  // OpenCV reads an integer beyond 32 bits wrapped round: it is refused before, with its line,
+  // also where the wrapped value would be a valid one (2^32 + 5 reads as 5).
+  EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 5000000000\n").find("32 bits"),
+            std::string::npos);
+  EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 4294967301\n").find("line 5"),
             std::string::npos);
   EXPECT_NE(yamlError("  segmentation:\n    fill_median_ksize: 2.5\n").find("whole number"),
             std::string::npos);
