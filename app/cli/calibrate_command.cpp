@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
+#include "folders.h"
 #include "stereo/calibration_io.h"
 #include "stereo/rectification.h"
 #include "stereo/stereo_calibrator.h"
@@ -79,14 +80,6 @@ int runCalibrate(const CalibrateArgs& args, std::ostream& out, std::ostream& err
   try {
     // Every output's folder first: a calibration is not replaced by a run whose other outputs
     // cannot be written.
-    auto makeFolder = [](const std::filesystem::path& dir) {
-      if (dir.empty()) return;
-      std::error_code ec;
-      std::filesystem::create_directories(dir, ec);
-      if (!std::filesystem::is_directory(dir, ec))
-        throw core::Error(core::ErrorCode::WriteFailed, dir.string(),
-                          "cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
-    };
     makeFolder(args.out.parent_path());
     if (args.ros_dir) makeFolder(*args.ros_dir);
     if (args.report_json) makeFolder(args.report_json->parent_path());

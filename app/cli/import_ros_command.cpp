@@ -2,12 +2,12 @@
 // rectified pair (as ROS's camera_calibration writes them), with the table and robot frames, the
 // camera_info files having none, as OpenCV YAML for detect-stereo and the GUI.
 #include <cstdio>
-#include <filesystem>
 #include <ostream>
 #include <string>
 
 #include "commands.h"
 #include "detector/errors.h"
+#include "folders.h"
 #include "stereo/calibration_io.h"
 
 namespace fj::cli {
@@ -20,13 +20,7 @@ int runImportRos(const ImportRosArgs& args, std::ostream& out, std::ostream& err
         args.robot ? core::loadRigidTransform(*args.robot) : Eigen::Matrix4d::Identity();
     const core::StereoCalibration c =
         core::loadRosCameraInfoPair(args.left, args.right, table_to_left, table_to_robot);
-    std::error_code ec;
-    if (!args.out.parent_path().empty()) {
-      std::filesystem::create_directories(args.out.parent_path(), ec);
-      if (!std::filesystem::is_directory(args.out.parent_path(), ec))
-        throw core::Error(core::ErrorCode::WriteFailed, args.out.parent_path().string(),
-                          "cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
-    }
+    makeFolder(args.out.parent_path());
     c.save(args.out);
     char line[160];
     std::snprintf(line, sizeof(line), "%dx%d px, baseline %.3f mm, left fx %.2f px\n",

@@ -20,10 +20,11 @@
 #include "detector/atomic_file.h"
 #include "detector/errors.h"
 #include "detector/image_io.h"
+#include "folders.h"
+#include "io/json_text.h"
 #include "synth/generator.h"
 #include "synth/stereo.h"
 #include "synth/synth_json.h"
-#include "io/json_text.h"
 
 namespace fj::cli {
 namespace {
@@ -97,15 +98,13 @@ std::string numbered(int i, int width) {
   return std::string(s.size() < static_cast<std::size_t>(width) ? width - s.size() : 0, '0') + s;
 }
 
-void makeFolder(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw Error(core::ErrorCode::WriteFailed, dir.string(),
-                "cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
-  // Probe: the folder must be writable before hours of rendering start.
+// A folder the rendering writes into: created, and probed, as it must be writable before hours of
+// rendering start.
+void makeWritableFolder(const fs::path& dir) {
+  makeFolder(dir);
   const fs::path probe = dir / ".fingerjoint-write-test";
   core::writeFileAtomically(probe, "");
+  std::error_code ec;
   fs::remove(probe, ec);
 }
 
@@ -132,8 +131,8 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
     if (!args.overwrite && fs::is_directory(args.out, ec)) {
       const bool empty = fs::is_empty(args.out, ec);
       if (ec)
-        throw BadArgument{"--out " + args.out.string() + ": cannot read the folder: " +
-                          ec.message()};
+        throw BadArgument{"--out " + args.out.string() +
+                          ": cannot read the folder: " + ec.message()};
       if (!empty)
         throw BadArgument{"--out " + args.out.string() +
                           " is not empty: name a new folder, or add --overwrite to write into "
@@ -164,8 +163,8 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
   run.noise_sigma = options.noise_sigma;
   try {
     if (!args.stereo) {
-      makeFolder(dir / "images");
-      makeFolder(dir / "backgrounds");
+      makeWritableFolder(dir / "images");
+      makeWritableFolder(dir / "backgrounds");
       run.mode = args.sequence ? "sequence" : "mono";
       std::unique_ptr<core::SynthGenerator> gen;
       std::unique_ptr<core::StillSequence> seq;
@@ -197,9 +196,9 @@ int runSynth(const SynthArgs& args, std::ostream& out, std::ostream& err) {
     }
 
     run.mode = args.sequence ? "stereo_sequence" : "stereo";
-    makeFolder(dir / "left");
-    makeFolder(dir / "right");
-    if (boards > 0) makeFolder(dir / "board");
+    makeWritableFolder(dir / "left");
+    makeWritableFolder(dir / "right");
+    if (boards > 0) makeWritableFolder(dir / "board");
     const core::StereoGenerator gen(options);
     gen.calibration().save(dir / "calibration.yaml");
     core::saveImage(dir / "background_left.png", gen.backgroundLeft());
