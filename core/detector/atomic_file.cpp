@@ -174,7 +174,7 @@ void checkIntegerRange(std::string_view text, ErrorCode code, const std::string&
     const std::size_t digits = j;
     while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
     if (j == digits || (j < text.size() && !closes(text[j]))) {
-      i = j > i ? j - 1 : i;
+      i = j - 1;  // past the token (j > i: it starts with a digit or a sign)
       continue;
     }
     const std::string_view token = text.substr(i, j - i);
