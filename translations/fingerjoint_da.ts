@@ -259,6 +259,10 @@
         <source>Longest plausible middle finger, tip to MCP</source>
         <translation>Længste plausible langfinger, spids til MCP</translation>
     </message>
+    <message>
+        <source>Widest plausible angle between the thumb (MCP to tip) and the index finger</source>
+        <translation>Største plausible vinkel mellem tommelfingeren (MCP til spids) og pegefingeren</translation>
+    </message>
 </context>
 <context>
     <name>DetectorUnits</name>

@@ -259,6 +259,10 @@
         <source>Longest plausible middle finger, tip to MCP</source>
         <translation>Längster plausibler Mittelfinger, Spitze bis MCP</translation>
     </message>
+    <message>
+        <source>Widest plausible angle between the thumb (MCP to tip) and the index finger</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>DetectorUnits</name>

@@ -84,6 +84,8 @@ namespace {
     QT_TRANSLATE_NOOP("DetectorOptions",
                       "Widest plausible angle between neighbouring long fingers"),
     QT_TRANSLATE_NOOP("DetectorOptions",
+                      "Widest plausible angle between the thumb (MCP to tip) and the index finger"),
+    QT_TRANSLATE_NOOP("DetectorOptions",
                       "Narrowest plausible finger, relative to the median width"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Widest plausible finger, relative to the median width"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Nearest plausible fingertip to the palm centre"),

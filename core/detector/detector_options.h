@@ -108,6 +108,12 @@ struct VerificationOptions {
   double joint_outside_tolerance_fw = 0.25;  // how far outside the hand area a joint may lie, FW
   double min_mcp_separation_fw = 0.45;       // neighbouring MCPs closer than this overlap, FW
   double max_finger_spread_deg = 75.0;       // widest angle between neighbouring long fingers
+  // Widest angle between the thumb (MCP to tip) and the index finger. Lying flat, the thumb swings
+  // away from the index in the plane of the palm (radial abduction of its metacarpal, about 50 to
+  // 60 degrees at most in healthy hands) but cannot point back past the perpendicular towards the
+  // wrist; the labelled photos reach 59 degrees. A "thumb" beyond this is a bump of the wrist or
+  // sleeve taken for one while the real thumb lies tucked against the hand.
+  double max_thumb_spread_deg = 90.0;
   std::array<double, 2> little_to_middle = {0.55, 0.92};  // plausible tip-to-MCP length ratios
   std::array<double, 2> index_to_middle = {0.72, 1.05};
   std::array<double, 2> ring_to_middle = {0.82, 1.08};

@@ -43,7 +43,7 @@ enum class Reason {
   McpsOverlap,               // two MCP joints are closer than a fraction of the finger width
   FingerLengthImplausible,   // finger length proportions outside the anatomical range
   FingerWidthImplausible,    // widths of the fingers disagree or are implausible for the hand
-  FingerSpreadImplausible,   // finger directions fan out wider or cross more than a hand can
+  FingerSpreadImplausible,   // finger directions (the thumb's too) fan out wider than a hand can
   WrongHand,                 // the caller expected the other hand
   BackgroundSizeMismatch,    // the background frame has another size than the image
   ImageUnreadable,           // the file is missing, empty, truncated or not an image

@@ -54,11 +54,13 @@ std::vector<Reason> verifyHand(const JointsResult& joints, const HandFrame& fram
     if (f >= 1 && cv::norm(a.mcp.pos - b.mcp.pos) < options.min_mcp_separation_fw * fw)
       add(Reason::McpsOverlap);
   }
-  for (int f = 1; f + 1 < kFingerCount; ++f) {
-    const double c = std::clamp(dot(fingers[f].direction, fingers[f + 1].direction), -1.f, 1.f);
-    if (std::acos(c) * 180.0 / CV_PI > options.max_finger_spread_deg)
-      add(Reason::FingerSpreadImplausible);
-  }
+  auto angleDeg = [&](int a, int b) {
+    const double c = std::clamp(dot(fingers[a].direction, fingers[b].direction), -1.f, 1.f);
+    return std::acos(c) * 180.0 / CV_PI;
+  };
+  for (int f = 1; f + 1 < kFingerCount; ++f)
+    if (angleDeg(f, f + 1) > options.max_finger_spread_deg) add(Reason::FingerSpreadImplausible);
+  if (angleDeg(0, 1) > options.max_thumb_spread_deg) add(Reason::FingerSpreadImplausible);
 
   // Finger length proportions (tip to MCP) against the middle finger, and the middle finger
   // against the finger width.

@@ -83,6 +83,30 @@ TEST_F(Verification, FingersFannedOutTooFar) {
   EXPECT_TRUE(has(verify(j), Reason::FingerSpreadImplausible));
 }
 
+// The thumb swung away from the index by `deg` degrees on its own side, about its MCP (its
+// direction and tip as the detector reports them).
+void swingThumb(JointsResult& j, double deg) {
+  FingerResult& t = j.fingers[idx(Finger::Thumb)];
+  const cv::Point2f index = j.fingers[idx(Finger::Index)].direction;
+  const float side = cross(index, t.tip.pos - t.mcp.pos) > 0.f ? 1.f : -1.f;
+  const float a = static_cast<float>(deg * CV_PI / 180.0);
+  t.direction = std::cos(a) * index + side * std::sin(a) * perp(index);
+  t.tip.pos = t.mcp.pos + static_cast<float>(cv::norm(t.tip.pos - t.mcp.pos)) * t.direction;
+}
+
+TEST_F(Verification, ThumbSpreadFarButNotBackwardsIsAccepted) {
+  JointsResult j = trace_.joints;
+  swingThumb(j, 80.0);
+  EXPECT_FALSE(has(verify(j), Reason::FingerSpreadImplausible));
+}
+
+TEST_F(Verification, ThumbPointingBackTowardsTheWristIsRefused) {
+  // A bump of the wrist taken for the thumb: it points across the hand and back.
+  JointsResult j = trace_.joints;
+  swingThumb(j, 110.0);
+  EXPECT_TRUE(has(verify(j), Reason::FingerSpreadImplausible));
+}
+
 TEST_F(Verification, EachReasonOnceAndInOrder) {
   JointsResult j = trace_.joints;
   finger(j, Finger::Index).width_px *= 3.f;
