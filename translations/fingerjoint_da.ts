@@ -806,10 +806,6 @@
         <translation>usandsynlige fingerbredder</translation>
     </message>
     <message>
-        <source>implausible finger spread</source>
-        <translation>usandsynlig spredning af fingrene</translation>
-    </message>
-    <message>
         <source>the other hand</source>
         <translation>den anden hånd</translation>
     </message>
@@ -1403,6 +1399,10 @@
             <numerusform>%n billeder i %1</numerusform>
         </translation>
     </message>
+    <message>
+        <source>implausible finger or thumb spread</source>
+        <translation>usandsynlig spredning af fingrene eller tommelfingeren</translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::LabellingWindow</name>
@@ -1470,10 +1470,6 @@
         <translation>Fingerbredderne er usandsynlige</translation>
     </message>
     <message>
-        <source>The fingers are spread implausibly far</source>
-        <translation>Fingrene er spredt usandsynligt langt</translation>
-    </message>
-    <message>
         <source>The other hand is expected</source>
         <translation>Den anden hånd forventes</translation>
     </message>
@@ -1512,6 +1508,10 @@
     <message>
         <source>MCP</source>
         <translation>MCP</translation>
+    </message>
+    <message>
+        <source>The fingers or the thumb are spread implausibly far</source>
+        <translation>Fingrene eller tommelfingeren er spredt usandsynligt langt</translation>
     </message>
 </context>
 <context>

@@ -806,10 +806,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>implausible finger spread</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>the other hand</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1402,6 +1398,10 @@
             <numerusform></numerusform>
         </translation>
     </message>
+    <message>
+        <source>implausible finger or thumb spread</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>fj::ui::LabellingWindow</name>
@@ -1469,10 +1469,6 @@
         <translation>Die Fingerbreiten sind unplausibel</translation>
     </message>
     <message>
-        <source>The fingers are spread implausibly far</source>
-        <translation>Die Finger sind unplausibel weit gespreizt</translation>
-    </message>
-    <message>
         <source>The other hand is expected</source>
         <translation>Die andere Hand wird erwartet</translation>
     </message>
@@ -1511,6 +1507,10 @@
     <message>
         <source>MCP</source>
         <translation>MCP</translation>
+    </message>
+    <message>
+        <source>The fingers or the thumb are spread implausibly far</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -40,7 +40,7 @@ QString reasonText(core::Reason reason) {
     case Reason::FingerWidthImplausible:
       return LiveView::tr("Finger widths are implausible");
     case Reason::FingerSpreadImplausible:
-      return LiveView::tr("The fingers are spread implausibly far");
+      return LiveView::tr("The fingers or the thumb are spread implausibly far");
     case Reason::WrongHand:
       return LiveView::tr("The other hand is expected");
     case Reason::BackgroundSizeMismatch:

@@ -87,7 +87,7 @@ QString reasonText(core::Reason r) {
     case core::Reason::FingerWidthImplausible:
       return LabellingWidget::tr("implausible finger widths");
     case core::Reason::FingerSpreadImplausible:
-      return LabellingWidget::tr("implausible finger spread");
+      return LabellingWidget::tr("implausible finger or thumb spread");
     case core::Reason::WrongHand:
       return LabellingWidget::tr("the other hand");
     case core::Reason::BackgroundSizeMismatch:
