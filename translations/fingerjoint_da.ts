@@ -263,6 +263,10 @@
         <source>Widest plausible angle between the thumb (MCP to tip) and the index finger</source>
         <translation>Største plausible vinkel mellem tommelfingeren (MCP til spids) og pegefingeren</translation>
     </message>
+    <message>
+        <source>Longest plausible little/index tip-to-MCP length ratio</source>
+        <translation>Største plausible længdeforhold lillefinger/pegefinger, spids til MCP</translation>
+    </message>
 </context>
 <context>
     <name>DetectorUnits</name>

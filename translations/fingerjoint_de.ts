@@ -263,6 +263,10 @@
         <source>Widest plausible angle between the thumb (MCP to tip) and the index finger</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Longest plausible little/index tip-to-MCP length ratio</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>DetectorUnits</name>

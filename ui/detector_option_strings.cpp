@@ -103,6 +103,7 @@ namespace {
     QT_TRANSLATE_NOOP("DetectorOptions", "Longest plausible index/middle tip-to-MCP length ratio"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Shortest plausible ring/middle tip-to-MCP length ratio"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Longest plausible ring/middle tip-to-MCP length ratio"),
+    QT_TRANSLATE_NOOP("DetectorOptions", "Longest plausible little/index tip-to-MCP length ratio"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Shortest plausible middle finger, tip to MCP"),
     QT_TRANSLATE_NOOP("DetectorOptions", "Longest plausible middle finger, tip to MCP"),
 };

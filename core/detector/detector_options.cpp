@@ -167,6 +167,8 @@ const std::vector<ParameterInfo>& table() {
                "ratio", "Shortest plausible ring/middle tip-to-MCP length ratio"),
       FJ_PARAM(verification.ring_to_middle[1], "verification.ring_to_middle_max", T::Real, 0.1, 2.0,
                "ratio", "Longest plausible ring/middle tip-to-MCP length ratio"),
+      FJ_PARAM(verification.little_to_index_max, "verification.little_to_index_max", T::Real, 0.1,
+               2.0, "ratio", "Longest plausible little/index tip-to-MCP length ratio"),
       FJ_PARAM(verification.finger_width_ratio[0], "verification.finger_width_ratio_min", T::Real,
                0.1, 1.0, "ratio", "Narrowest plausible finger, relative to the median width"),
       FJ_PARAM(verification.finger_width_ratio[1], "verification.finger_width_ratio_max", T::Real,

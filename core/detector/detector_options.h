@@ -101,8 +101,8 @@ struct JointOptions {
 // joints; the ranges are anatomical, several standard deviations wide around the person-made 11k
 // labels in
 // ../shared/data (index/middle 0.89 +- 0.03, ring/middle 0.94 +- 0.02, little/middle 0.74 +- 0.04,
-// middle 5.3 +- 0.4 FW, neighbouring MCPs at least 0.74 FW apart), so that a hand is refused when a
-// joint is misplaced, not for its build.
+// little/index 0.82 +- 0.05, at most 0.95; middle 5.3 +- 0.4 FW, neighbouring MCPs at least 0.74 FW
+// apart), so that a hand is refused when a joint is misplaced, not for its build.
 struct VerificationOptions {
   bool enabled = true;
   double joint_outside_tolerance_fw = 0.25;  // how far outside the hand area a joint may lie, FW
@@ -117,6 +117,10 @@ struct VerificationOptions {
   std::array<double, 2> little_to_middle = {0.55, 0.92};  // plausible tip-to-MCP length ratios
   std::array<double, 2> index_to_middle = {0.72, 1.05};
   std::array<double, 2> ring_to_middle = {0.82, 1.08};
+  // The little finger is shorter than the index. The ranges against the middle finger above allow a
+  // little finger up to 1.28 times the index; a hand taken the wrong way round (each finger taken
+  // for its mirror image) or a little finger's MCP placed too far towards the wrist passes them.
+  double little_to_index_max = 1.0;
   std::array<double, 2> finger_width_ratio = {0.55, 1.8};  // each finger width / median width
   std::array<double, 2> middle_length_fw = {3.5, 7.5};     // middle finger tip to MCP, FW
   std::array<double, 2> tip_distance_r = {1.0, 5.0};       // tip to palm centre, in palm radii

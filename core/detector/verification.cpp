@@ -62,13 +62,14 @@ std::vector<Reason> verifyHand(const JointsResult& joints, const HandFrame& fram
     if (angleDeg(f, f + 1) > options.max_finger_spread_deg) add(Reason::FingerSpreadImplausible);
   if (angleDeg(0, 1) > options.max_thumb_spread_deg) add(Reason::FingerSpreadImplausible);
 
-  // Finger length proportions (tip to MCP) against the middle finger, and the middle finger
-  // against the finger width.
+  // Finger length proportions (tip to MCP) against the middle finger, the little finger against
+  // the index, and the middle finger against the finger width.
   auto length = [&](int f) { return cv::norm(fingers[f].tip.pos - fingers[f].mcp.pos); };
   const double middle = length(2);
   if (middle <= 0 || !within(length(1) / middle, options.index_to_middle) ||
       !within(length(3) / middle, options.ring_to_middle) ||
       !within(length(4) / middle, options.little_to_middle) ||
+      !(length(4) <= options.little_to_index_max * length(1)) ||
       !within(middle / std::max(fw, 1e-6), options.middle_length_fw))
     add(Reason::FingerLengthImplausible);
 

@@ -14,8 +14,8 @@ namespace fj::core {
 // Features: every joint inside the hand area; distances of tips and MCPs to the palm centre;
 // neighbouring MCPs apart; finger vectors not crossing; neighbouring long fingers not fanned out
 // beyond max_finger_spread_deg, nor the thumb from the index beyond max_thumb_spread_deg; finger
-// length proportions and widths plausible. Returns the reasons (each at most once, in the order
-// above); empty means accepted. All inputs in proc px.
+// length proportions (the little finger shorter than the index) and widths plausible. Returns the
+// reasons (each at most once, in the order above); empty means accepted. All inputs in proc px.
 std::vector<Reason> verifyHand(const JointsResult& joints, const HandFrame& frame,
                                const SegmentationResult& seg, const VerificationOptions& options);
 

@@ -70,6 +70,24 @@ TEST_F(Verification, FingerLengthOutOfProportion) {
   EXPECT_TRUE(has(verify(j), Reason::FingerLengthImplausible));
 }
 
+TEST_F(Verification, LittleFingerLongerThanTheIndexIsRefused) {
+  // An index of 0.80 and a little finger of 0.87 middle-finger lengths, as on a hand taken the
+  // wrong way round: each lies in its range against the middle finger, but the little finger is the
+  // longer of the two.
+  JointsResult j = trace_.joints;
+  const FingerResult& m = finger(j, Finger::Middle);
+  const float middle = static_cast<float>(cv::norm(m.mcp.pos - m.tip.pos));
+  for (const auto& [f, ratio] :
+       {std::pair{Finger::Index, 0.80f}, std::pair{Finger::Little, 0.87f}}) {
+    FingerResult& r = finger(j, f);
+    r.mcp.pos = r.tip.pos + ratio * middle * normalized(r.mcp.pos - r.tip.pos);
+  }
+  options_.little_to_index_max = 2.0;
+  ASSERT_FALSE(has(verify(j), Reason::FingerLengthImplausible));
+  options_.little_to_index_max = VerificationOptions{}.little_to_index_max;
+  EXPECT_TRUE(has(verify(j), Reason::FingerLengthImplausible));
+}
+
 TEST_F(Verification, FingerWidthOutOfProportion) {
   JointsResult j = trace_.joints;
   finger(j, Finger::Index).width_px *= 2.5f;
