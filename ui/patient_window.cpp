@@ -83,7 +83,8 @@ QString guidanceMessage(const core::StabilityUpdate& u, std::optional<core::Hand
       return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Please use your right hand"));
     case GuidanceState::NotAccepted:
       for (core::Reason r : u.reasons)
-        if (r == core::Reason::FingersCross || r == core::Reason::FingerSpreadImplausible)
+        if (r == core::Reason::FingersCross || r == core::Reason::FingerSpreadImplausible ||
+            r == core::Reason::FingerLengthImplausible)
           return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow",
                                      "Keep your fingers straight and a little apart"));
       return t(QT_TRANSLATE_NOOP("fj::ui::PatientWindow", "Spread your fingers a little"));

@@ -88,6 +88,22 @@ class PatientWindowTest : public QObject {
     QCOMPARE(ui::guidanceMessage(u, std::nullopt, 2.0),
              QStringLiteral("Move your hand fully inside the frame"));
   }
+
+  void refusedHandsAreToldWhatToChange() {
+    // Too few fingertips: the fingers are closed. Fingers that cross, fan out (the thumb's too) or
+    // look too short or long for the hand (a bent finger is foreshortened): straighten them.
+    core::StabilityUpdate u;
+    u.state = core::GuidanceState::NotAccepted;
+    u.reasons = {core::Reason::TooFewFingertips};
+    QCOMPARE(ui::guidanceMessage(u, std::nullopt, 2.0),
+             QStringLiteral("Spread your fingers a little"));
+    for (core::Reason r : {core::Reason::FingersCross, core::Reason::FingerSpreadImplausible,
+                           core::Reason::FingerLengthImplausible}) {
+      u.reasons = {core::Reason::JointOutsideHand, r};
+      QCOMPARE(ui::guidanceMessage(u, std::nullopt, 2.0),
+               QStringLiteral("Keep your fingers straight and a little apart"));
+    }
+  }
 };
 
 FJ_QTEST_MAIN(PatientWindowTest)
