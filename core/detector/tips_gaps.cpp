@@ -136,6 +136,17 @@ BayShape bayShape(const std::vector<cv::Point2f>& contour, int ka, int kb) {
   return out;
 }
 
+std::optional<double> nailBayPairCost(const std::vector<cv::Point2f>& contour, int ka, int kb,
+                                      double fw) {
+  const double apart = cv::norm(contour[kb] - contour[ka]);
+  const double s = apart / fw;
+  if (s >= 1.1) return std::nullopt;
+  const BayShape bay = bayShape(contour, ka, kb);
+  if (bay.depth > kMaxNailBayDepthFw * fw) return std::nullopt;
+  const double wide = bay.width_at_half / std::max(1e-6, apart);
+  return 2.0 * std::clamp((s - 0.6) / 0.5, 0.0, 1.0) * (wide >= 0.55 ? 0.25 : 1.0);
+}
+
 // Chooses five of the fingertip candidates (sorted along the contour; a merged pair spans both of
 // its caps) as the hand's tips: the choice that best fits a flat hand. Each chosen candidate gains
 // its cap turning (and pays its prior cost); long fingertips lie well outside the palm; the thumb,
@@ -445,18 +456,18 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
   }
   // A fingertip whose pale or dark nail was lost to the table shows two horns (the nail folds) with
   // a bay between them, where two touching fingertips show a narrow notch. Each close pair of
-  // neighbouring candidates is also offered as one tip (the middle of the bay's mouth), at a cost
-  // that is low when the bay is wide at half its depth or the horns are very close.
+  // neighbouring candidates with a bay no deeper than a nail is also offered as one tip (the middle
+  // of the bay's mouth), at the cost nailBayPairCost gives. Without the depth limit, the corners of
+  // two fingertips spread a little apart, the slit between them wide, passed for the horns of one
+  // (white Hand_0000843: its ring and middle fingertips taken for one tip, its little finger left
+  // out).
   {
     const std::size_t real = cands.size();
     for (std::size_t i = 0; i + 1 < real; ++i) {
       const Cand& c1 = cands[i];
       const Cand& c2 = cands[i + 1];
-      const double s = cv::norm(c2.pos - c1.pos) / fw0;
-      if (s >= 1.1) continue;
-      const BayShape bay = bayShape(r.contour, c1.k, c2.k);
-      const double wide = bay.width_at_half / std::max(1e-6, cv::norm(c2.pos - c1.pos));
-      const double cost = 2.0 * std::clamp((s - 0.6) / 0.5, 0.0, 1.0) * (wide >= 0.55 ? 0.25 : 1.0);
+      const std::optional<double> cost = nailBayPairCost(r.contour, c1.k, c2.k, fw0);
+      if (!cost) continue;
       const cv::Point2f mouth = 0.5f * (c1.pos + c2.pos);
       int k_mid = c1.k;
       float best = 1e9f;
@@ -464,7 +475,7 @@ TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, con
         const float d = static_cast<float>(cv::norm(r.contour[j] - mouth));
         if (d < best) best = d, k_mid = j;
       }
-      cands.push_back({k_mid, std::max(c1.score, c2.score), c1.first, c2.last, mouth, cost});
+      cands.push_back({k_mid, std::max(c1.score, c2.score), c1.first, c2.last, mouth, *cost});
     }
     std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
       return a.first != b.first ? a.first < b.first : a.last < b.last;

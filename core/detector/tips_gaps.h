@@ -74,6 +74,18 @@ struct BayShape {
 };
 BayShape bayShape(const std::vector<cv::Point2f>& contour, int ka, int kb);
 
+// Deepest bay a lost nail leaves between its two horns, in finger widths: a nail is shorter than a
+// finger is wide. The slit between two neighbouring fingertips runs on towards their web.
+inline constexpr double kMaxNailBayDepthFw = 1.25;
+
+// Two neighbouring fingertip candidates at contour indices ka < kb read as one fingertip whose
+// nail was lost to the table (its two horns, with a bay between them): the prior cost of that
+// reading in half turns, low when the bay is wide at half its depth or the horns are very close;
+// nullopt when they are no such pair (more than 1.1 finger widths apart, or the bay deeper than
+// kMaxNailBayDepthFw).
+std::optional<double> nailBayPairCost(const std::vector<cv::Point2f>& contour, int ka, int kb,
+                                      double finger_width);
+
 // `grey` is the processing-scale frame as smoothed CV_32F grey levels (the valley between touching
 // fingers is traced in it).
 TipsGaps findTipsAndGaps(const cv::Mat& grey, const SegmentationResult& seg, const HandFrame& frame,

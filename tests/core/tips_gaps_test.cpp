@@ -185,5 +185,27 @@ TEST(TipsGaps, BayShapeTellsAUFromAV) {
   EXPECT_NEAR(bv.width_at_half, 10.f, 1.01f);
 }
 
+TEST(TipsGaps, OnlyABayNoDeeperThanANailJoinsTwoCornersIntoOneTip) {
+  // Two horns 0.8 FW apart (FW 20 px) with a bay between them: 0.6 FW deep, a lost nail, they may
+  // be one fingertip; 3 FW deep, the slit between two fingertips spread a little apart, as wide at
+  // half its depth, they are two.
+  const double fw = 20.0;
+  auto bay = [](float depth) {
+    std::vector<cv::Point2f> c;
+    for (int i = 0; i <= 40; ++i) c.emplace_back(0.f, depth * static_cast<float>(i) / 40.f);
+    for (int i = 1; i < 16; ++i) c.emplace_back(static_cast<float>(i), depth);
+    for (int i = 40; i >= 0; --i) c.emplace_back(16.f, depth * static_cast<float>(i) / 40.f);
+    return c;
+  };
+  const std::vector<cv::Point2f> nail = bay(static_cast<float>(0.6 * fw));
+  const std::vector<cv::Point2f> slit = bay(static_cast<float>(3.0 * fw));
+  const auto joined = nailBayPairCost(nail, 0, static_cast<int>(nail.size()) - 1, fw);
+  ASSERT_TRUE(joined.has_value());
+  EXPECT_NEAR(*joined, 0.25 * 2.0 * (0.8 - 0.6) / 0.5, 1e-6);  // wide at half its depth: a quarter
+  EXPECT_FALSE(nailBayPairCost(slit, 0, static_cast<int>(slit.size()) - 1, fw).has_value());
+  EXPECT_FALSE(nailBayPairCost(nail, 0, static_cast<int>(nail.size()) - 1, 0.7 * fw).has_value())
+      << "1.14 finger widths apart";
+}
+
 }  // namespace
 }  // namespace fj::core
