@@ -81,7 +81,7 @@ inline constexpr double kMaxNailBayDepthFw = 1.25;
 // Two neighbouring fingertip candidates at contour indices ka < kb read as one fingertip whose
 // nail was lost to the table (its two horns, with a bay between them): the prior cost of that
 // reading in half turns, low when the bay is wide at half its depth or the horns are very close;
-// nullopt when they are no such pair (more than 1.1 finger widths apart, or the bay deeper than
+// nullopt when they are no such pair (1.1 finger widths apart or more, or the bay deeper than
 // kMaxNailBayDepthFw).
 std::optional<double> nailBayPairCost(const std::vector<cv::Point2f>& contour, int ka, int kb,
                                       double finger_width);
