@@ -19,7 +19,7 @@ float sample(const cv::Mat& m, double x, double y) {
   return (1.f - fy) * ((1.f - fx) * r0[0] + fx * r0[1]) + fy * ((1.f - fx) * r1[0] + fx * r1[1]);
 }
 
-// Offsets of the cross-sections from the joint along the finger, in finger widths.
+// Offsets of the cross-sections from the joint along the finger, towards the tip, in finger widths.
 std::vector<double> sectionOffsets(Finger finger, JointKind kind) {
   const bool thumb = finger == Finger::Thumb;
   switch (kind) {
@@ -99,14 +99,25 @@ std::optional<CentreLine> CentreLineMeasurer::measure(Finger finger, JointKind k
   const double w = fr.width_px > 0.f ? fr.width_px : detection_.finger_width_px;
   if (!(w >= 4.0)) return std::nullopt;
   const Eigen::Vector2d p0(joint.pos.x, joint.pos.y);
+  // A long finger's knuckle lies inside the palm, where the finger has no free edges, and the
+  // detector places it less surely along the finger than the PIP (its 2D error is two to three
+  // times the PIP's): sections anchored at the MCP's own place lie just beyond the webs, where the
+  // slits between the fingers are narrow, and move with its error. So the sections are the PIP's,
+  // and the line through them is extended to the MCP. On the README's generated stereo pairs this
+  // took the usable MCPs from a third of the triangulated ones to three fifths, and the SD of the
+  // long fingers' MCP heights from 5.7-5.9 to 3.5-3.7 mm.
+  const bool via_pip = kind == JointKind::Mcp && finger != Finger::Thumb && fr.pip.valid;
+  const Eigen::Vector2d anchor = via_pip ? Eigen::Vector2d(fr.pip.pos.x, fr.pip.pos.y) : p0;
+  // The anchor in the joint's frame: along the finger and across it, px.
+  const double anchor_along = (anchor - p0).dot(d), anchor_across = (anchor - p0).dot(n);
 
   const double step = 0.25;
   const double reach = 0.9 * w;
   const int samples = static_cast<int>(2.0 * reach / step) + 1;
   std::vector<double> along, across, widths;
   std::vector<float> profile(static_cast<std::size_t>(samples));
-  for (double s : sectionOffsets(finger, kind)) {
-    const Eigen::Vector2d c = p0 + s * w * d;
+  for (double s : sectionOffsets(finger, via_pip ? JointKind::Pip : kind)) {
+    const Eigen::Vector2d c = anchor + s * w * d;
     for (int i = 0; i < samples; ++i) {
       const Eigen::Vector2d q = c + (-reach + i * step) * n;
       profile[static_cast<std::size_t>(i)] = sample(grey_, q.x(), q.y());
@@ -131,8 +142,8 @@ std::optional<CentreLine> CentreLineMeasurer::measure(Finger finger, JointKind k
     if (!a || !b || strength < 3.0) continue;
     const double width = b->u - a->u;
     if (width < 0.6 * w || width > 1.5 * w) continue;
-    along.push_back(s * w);
-    across.push_back(0.5 * (a->u + b->u));
+    along.push_back(anchor_along + s * w);
+    across.push_back(anchor_across + 0.5 * (a->u + b->u));
     widths.push_back(width);
   }
   if (along.size() < 3) return std::nullopt;
@@ -155,9 +166,14 @@ std::optional<CentreLine> CentreLineMeasurer::measure(Finger finger, JointKind k
   for (double v : widths) sum += v;
   line.width_px = sum / static_cast<double>(widths.size());
   line.sections = static_cast<int>(along.size());
+  // The lever is taken at the anchor: for an MCP measured at its PIP, the extension's own lever
+  // (about 2.6) would let the rows' correction (stereo_detector.cpp) move the MCP across the line
+  // instead of along the finger, where its place is uncertain; on the same pairs that spread the
+  // usable MCPs' heights more (SD 4.6 / 4.4 mm against 4.2 / 3.9, dark / light table) and raised
+  // the 99th percentile of all joints' 3D errors (12.5 / 11.7 mm against 10.7 / 10.2).
   double mean = 0.0, sxx = 0.0;
-  for (double a : along) mean += a / static_cast<double>(along.size());
-  for (double a : along) sxx += (a - mean) * (a - mean);
+  for (double a : along) mean += (a - anchor_along) / static_cast<double>(along.size());
+  for (double a : along) sxx += (a - anchor_along - mean) * (a - anchor_along - mean);
   const double lever =
       std::sqrt(1.0 / static_cast<double>(along.size()) + mean * mean / std::max(sxx, 1e-9));
   line.sigma_px = std::max(line.residual_px, edge_sigma_px) * lever;

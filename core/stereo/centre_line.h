@@ -25,8 +25,9 @@ struct CentreLine {
   double width_px = 0.0;                                 // mean distance between the two edges, px
   int sections = 0;                                      // cross-sections that found both edges
   double residual_px = 0.0;  // RMS distance of the sections' midpoints from the line, px
-  // How far `point` may lie off the true centre line, px: max(residual, `edge_sigma_px`) grown by
-  // the lever of the fit (sections on one side of the joint extrapolate the line to it).
+  // How far the line may lie off the true centre line, px: max(residual, `edge_sigma_px`) grown by
+  // the lever of the fit at the sections' anchor (sections on one side of a joint extrapolate the
+  // line to it; an MCP's sections are anchored at its PIP, see measure()).
   double sigma_px = 0.0;
 };
 
@@ -38,8 +39,10 @@ class CentreLineMeasurer {
 
   // The centre line of `finger` around its joint `kind`. Cross-sections perpendicular to the
   // detector's finger direction are taken where the finger has free edges: around the PIP on both
-  // sides, proximal of the DIP (the nail's edges would compete beyond it), along the proximal
-  // phalanx for the MCP (which lies inside the palm) and the middle phalanx for the tip. On each,
+  // sides, proximal of the DIP (the nail's edges would compete beyond it), the middle phalanx for
+  // the tip. A long finger's MCP lies inside the palm, between the webs: its line is the one
+  // measured around the PIP, extended to the MCP (the thumb's, and a finger's without a PIP, along
+  // the proximal phalanx from the MCP's own place). On each,
   // the strongest grey-level edge on either side of the detector's centre (0.2..0.8 finger widths
   // out) is located to sub-pixel by a parabola fit; a line is fitted to the midpoints. nullopt when
   // fewer than 3 sections found plausible edge pairs (width 0.6..1.5 of the detector's finger

@@ -9,9 +9,13 @@
 // with the detector's along-finger error replaced by the truth, against the 1 mm / 3 mm.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <iostream>
+#include <optional>
 
 #include "io/coco.h"
+#include "stereo/centre_line.h"
 #include "stereo/stereo_accuracy.h"
 #include "stereo/stereo_detector.h"
 #include "synth/stereo.h"
@@ -148,16 +152,62 @@ void check(const Run& run, const std::string& table, Bounds bounds) {
 }
 
 TEST(StereoAccuracy, GeneratedPairsOnADarkTable) {
-  // Measured: 10 of 14 pairs triangulated, median 2.06 mm; along-finger truth: median 0.65 mm,
-  // 90 % within 2.43 mm.
+  // Measured: 10 of 14 pairs triangulated, 162 joints, median 2.42 mm; along-finger truth: median
+  // 0.74 mm, 90 % within 2.61 mm.
   check(runTable(TableChoice::Dark, pairsPerTable(14), 501), "dark", {0.85, 3.0, 0.6});
 }
 
 TEST(StereoAccuracy, GeneratedPairsOnALightTable) {
-  // Measured with 60 pairs: 30 triangulated, 393 joints, median 2.01 mm, 90 % within 6.00 mm;
-  // along-finger truth: median 0.67 mm, 90 % within 2.36 mm (as fingerjoint-cli synth --stereo
+  // Measured with 60 pairs: 38 triangulated, 547 joints, median 2.16 mm, 90 % within 5.98 mm;
+  // along-finger truth: median 0.81 mm, 90 % within 3.25 mm (as fingerjoint-cli synth --stereo
   // --count 60 --seed 502 --table light, then detect-stereo --truth, reports).
   check(runTable(TableChoice::Light, pairsPerTable(60), 502), "light", {0.7, 3.5, 0.45});
+}
+
+// A long finger's knuckle lies inside the palm; its centre line in each image is the finger's
+// line measured around the PIP, extended to the MCP (centre_line.h). The detection is triangulated
+// on that line, so across the finger (which is the disparity's direction for fingers lying across
+// the baseline) the line must pass close to the true MCP in both images. Measured on these pairs
+// (46 and 47 knuckles): median 1.4 px left, 1.3 px right. The line measured from the MCP's own
+// place along the proximal phalanx, whose sections reach the narrowing slits beside the webs,
+// passed 5.0 and 4.0 px from them.
+TEST(StereoAccuracy, TheCentreLinesPassThroughTheKnucklesInBothImages) {
+  SynthOptions options;
+  options.seed = 501;
+  options.table = TableChoice::Dark;
+  const StereoGenerator gen(options);
+  StereoDetector stereo(gen.calibration());
+  stereo.setBackgrounds(gen.backgroundLeft(), gen.backgroundRight());
+  std::array<std::vector<double>, 2> miss;  // px, left and right rectified images
+  for (int i = 0; i < 20; ++i) {
+    const StereoFrame f = gen.pair(i);
+    const StereoResult r = stereo.detect(f.left, f.right);
+    if (r.status != StereoStatus::Triangulated) continue;
+    const std::array<CentreLineMeasurer, 2> lines = {CentreLineMeasurer(r.left_image, r.left),
+                                                     CentreLineMeasurer(r.right_image, r.right)};
+    for (Finger finger : {Finger::Index, Finger::Middle, Finger::Ring, Finger::Little}) {
+      const Eigen::Vector3d truth =
+          f.left_view.keypoints[static_cast<std::size_t>(keypointIndex(finger, JointKind::Mcp))]
+              .table_mm;
+      const std::array<std::optional<Eigen::Vector2d>, 2> truth_px = {
+          stereo.rectification().left.project(truth), stereo.rectification().right.project(truth)};
+      for (std::size_t side = 0; side < 2; ++side) {
+        const auto line = lines[side].measure(finger, JointKind::Mcp);
+        if (!truth_px[side] || !line) continue;
+        const Eigen::Vector2d n(-line->direction.y(), line->direction.x());
+        miss[side].push_back(std::abs((*truth_px[side] - line->point).dot(n)));
+      }
+    }
+  }
+  for (std::size_t side = 0; side < 2; ++side) {
+    auto& m = miss[side];
+    ASSERT_GE(m.size(), 20u) << "too few knuckles measured";
+    std::nth_element(m.begin(), m.begin() + static_cast<std::ptrdiff_t>(m.size() / 2), m.end());
+    std::cout << (side == 0 ? "left" : "right") << " image: " << m.size()
+              << " knuckles, median distance of the true MCP from the line " << m[m.size() / 2]
+              << " px\n";
+    EXPECT_LT(m[m.size() / 2], 2.5);
+  }
 }
 
 }  // namespace
