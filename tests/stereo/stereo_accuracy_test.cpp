@@ -169,8 +169,8 @@ TEST(StereoAccuracy, GeneratedPairsOnALightTable) {
 // on that line, so across the finger (which is the disparity's direction for fingers lying across
 // the baseline) the line must pass close to the true MCP in both images. Measured on these pairs
 // (46 and 47 knuckles): median 1.4 px left, 1.3 px right. The line measured from the MCP's own
-// place along the proximal phalanx, whose sections reach the narrowing slits beside the webs,
-// passed 5.0 and 4.0 px from them.
+// place along the proximal phalanx, on sections just beyond the webs, passed 5.0 and 4.0 px from
+// them.
 TEST(StereoAccuracy, TheCentreLinesPassThroughTheKnucklesInBothImages) {
   SynthOptions options;
   options.seed = 501;
